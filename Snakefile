@@ -36,4 +36,4 @@ rule all:
         ct_targets(),
         mesh_targets(),
         fe_targets(),
-        "results/provenance.json",
+        rules.provenance.output,

@@ -15,13 +15,13 @@ import time
 from pathlib import Path
 
 from pipeline.config import validate_config
-from pipeline.dicom_io import ingest_ct
-from pipeline.materials import element_materials, run_materials
-from pipeline.phantom import write_phantom_dataset
-from pipeline.segmentation import run_segmentation
-from pipeline.surface import run_surface
-from pipeline.tetmesh import read_surface, run_volume_mesh, tetrahedralize
-from pipeline.volume_io import read_volume
+from pipeline.ct.dicom_io import ingest_ct
+from pipeline.ct.phantom import write_phantom_dataset
+from pipeline.ct.volume_io import read_volume
+from pipeline.mesh.materials import element_materials, run_materials
+from pipeline.mesh.segmentation import run_segmentation
+from pipeline.mesh.surface import run_surface
+from pipeline.mesh.tetmesh import read_surface, run_volume_mesh, tetrahedralize
 
 
 def timed(label: str, func, *args, **kwargs):
@@ -42,12 +42,46 @@ def main() -> None:
         timed("phantom → DICOM (not counted)", write_phantom_dataset, d / "dicom", d / "truth.nrrd", seed=0)
         steps = [
             ("ingest", ingest_ct, (d / "dicom", d / "ct.nrrd", d / "ct.json"), {}),
-            ("segmentation", run_segmentation, (d / "ct.nrrd", d / "mask.nrrd", d / "seg.json", cfg["segmentation"], d / "truth.nrrd"), {}),
+            (
+                "segmentation",
+                run_segmentation,
+                (d / "ct.nrrd", d / "mask.nrrd", d / "seg.json", cfg["segmentation"], d / "truth.nrrd"),
+                {},
+            ),
             ("surface", run_surface, (d / "mask.nrrd", d / "surf.stl", d / "surf.json", cfg["surface"]), {}),
-            ("volume mesh + axes", run_volume_mesh, (d / "surf.stl", d / "ct.nrrd", d / "seg.json", d / "g4.vtu", d / "g10.vtu",
-                                                     d / "q.json", d / "axes.json", cfg["mesh"], cfg["segmentation"]["distal_end"]), {}),
-            ("materials + outputs", run_materials, (d / "g4.vtu", d / "g10.vtu", d / "ct.nrrd", d / "axes.json", cfg["materials"],
-                                                    d / "r.vtu", d / "r10.vtu", d / "r.inp", d / "m.json", d / "f.png"), {}),
+            (
+                "volume mesh + axes",
+                run_volume_mesh,
+                (
+                    d / "surf.stl",
+                    d / "ct.nrrd",
+                    d / "seg.json",
+                    d / "g4.vtu",
+                    d / "g10.vtu",
+                    d / "q.json",
+                    d / "axes.json",
+                    cfg["mesh"],
+                    cfg["segmentation"]["distal_end"],
+                ),
+                {},
+            ),
+            (
+                "materials + outputs",
+                run_materials,
+                (
+                    d / "g4.vtu",
+                    d / "g10.vtu",
+                    d / "ct.nrrd",
+                    d / "axes.json",
+                    cfg["materials"],
+                    d / "r.vtu",
+                    d / "r10.vtu",
+                    d / "r.inp",
+                    d / "m.json",
+                    d / "f.png",
+                ),
+                {},
+            ),
         ]
         total = sum(timed(label, func, *a, **kw)[1] for label, func, a, kw in steps)
         print(f"{'DICOM → materials total':<28s} {total:7.2f} s   (target ≤ 60 s)")
@@ -58,7 +92,9 @@ def main() -> None:
         corners = mesh.points_mm[: mesh.n_corner]
         for mode in ("mean_hu", "integrate_hu", "integrate_e"):
             settings = {**cfg["materials"], "mode": mode}
-            _, elapsed = timed(f"map {len(mesh.tet4)} elements, {mode}", element_materials, hu, affine, corners, mesh.tet4, settings)
+            _, elapsed = timed(
+                f"map {len(mesh.tet4)} elements, {mode}", element_materials, hu, affine, corners, mesh.tet4, settings
+            )
             print(f"{'':<28s} {len(mesh.tet4) / elapsed:9.0f} elements/s   (target ≥ 100000)")
 
 

@@ -27,7 +27,8 @@ import time
 import numpy as np
 
 from pipeline.config import validate_config
-from pipeline.fe import case, dynamics, geometry, loads, model as fe_model
+from pipeline.fe import case, dynamics, geometry, loads
+from pipeline.fe import model as fe_model
 
 FE_SCHEMA = "config/schemas/fe.schema.yaml"
 #: gmsh size (mm) that gives about this many tets on the default tube
@@ -46,10 +47,18 @@ def tube(size_mm: float, phi_arm_deg: float, settings: dict, smooth: bool = Fals
     rng = np.random.default_rng(0)
     n = len(tets)
     E_MPa = geometry.axial_modulus_MPa(points, tets, axes["length_mm"]) if smooth else rng.uniform(600.0, 12000.0, n)
-    return fe_model.build_model(points, tets, E_MPa, np.full(n, 0.3),
-                                rng.uniform(1000.0, 1900.0, n), axes, element_order=settings["element_order"],
-                                fixed_length_mm=settings["fixed_length_mm"], load_length_mm=settings["load_length_mm"],
-                                phi_arm_deg=phi_arm_deg)
+    return fe_model.build_model(
+        points,
+        tets,
+        E_MPa,
+        np.full(n, 0.3),
+        rng.uniform(1000.0, 1900.0, n),
+        axes,
+        element_order=settings["element_order"],
+        fixed_length_mm=settings["fixed_length_mm"],
+        load_length_mm=settings["load_length_mm"],
+        phi_arm_deg=phi_arm_deg,
+    )
 
 
 def one_size(n_tets: int, direct_steps: int, element_order: int) -> dict:
@@ -63,15 +72,20 @@ def one_size(n_tets: int, direct_steps: int, element_order: int) -> dict:
     summary, _, _ = case.evaluate(model, u_unit, response, history, settings)
     evaluated = time.perf_counter()
     out = {
-        "tets": int(model.E_MPa.size), "dofs": int(model.basis.N), "steps": int(history.t_s.size - 1),
-        "assembly_s": built - start, "modal_transient_s": solved - built, "postprocess_s": evaluated - solved,
-        "total_s": evaluated - start, "per_step_ms": 1e3 * (evaluated - built) / (history.t_s.size - 1),
-        "first_frequency_Hz": float(frequencies[0]), "robust_von_mises_MPa": summary["von_mises"]["robust_value"],
+        "tets": int(model.E_MPa.size),
+        "dofs": int(model.basis.N),
+        "steps": int(history.t_s.size - 1),
+        "assembly_s": built - start,
+        "modal_transient_s": solved - built,
+        "postprocess_s": evaluated - solved,
+        "total_s": evaluated - start,
+        "per_step_ms": 1e3 * (evaluated - built) / (history.t_s.size - 1),
+        "first_frequency_Hz": float(frequencies[0]),
+        "robust_von_mises_MPa": summary["von_mises"]["robust_value"],
     }
     if direct_steps:
         t0 = time.perf_counter()
-        dynamics.transient_direct(model, history.t_s[: direct_steps + 1], history.force_N[: direct_steps + 1],
-                                  0.0, 0.0)
+        dynamics.transient_direct(model, history.t_s[: direct_steps + 1], history.force_N[: direct_steps + 1], 0.0, 0.0)
         out["direct_per_step_ms"] = 1e3 * (time.perf_counter() - t0) / direct_steps
     out["peak_rss_MB"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
     return out
@@ -87,10 +101,18 @@ def convergence(sizes_mm=(4.0, 3.0, 2.2)) -> None:
             model = tube(size, phi, settings, smooth=True)
             u_unit, response, _ = dynamics.solve(model, history.t_s, history.force_N, settings)
             summary, _, _ = case.evaluate(model, u_unit, response, history, settings)
-            rows[size, phi] = (model.E_MPa.size, summary["von_mises"]["robust_value"],
-                               summary["equiv_strain"]["robust_value"], summary["von_mises"]["value"])
-            print(f"size {size} mm  phi {phi:>4g}  tets {rows[size, phi][0]:>7d}  robust σvM {rows[size, phi][1]:8.2f} MPa"
-                  f"  robust ε {rows[size, phi][2]:.5f}  raw σvM {rows[size, phi][3]:8.2f} MPa", flush=True)
+            rows[size, phi] = (
+                model.E_MPa.size,
+                summary["von_mises"]["robust_value"],
+                summary["equiv_strain"]["robust_value"],
+                summary["von_mises"]["value"],
+            )
+            print(
+                f"size {size} mm  phi {phi:>4g}  tets {rows[size, phi][0]:>7d}  "
+                f"robust σvM {rows[size, phi][1]:8.2f} MPa"
+                f"  robust ε {rows[size, phi][2]:.5f}  raw σvM {rows[size, phi][3]:8.2f} MPa",
+                flush=True,
+            )
     fine, finer = sizes_mm[-2:]
     for phi in (0.0, 15.0, 30.0):
         dv = 100 * (rows[finer, phi][1] / rows[fine, phi][1] - 1)
@@ -113,13 +135,30 @@ def main() -> None:
         convergence()
         return
     for n in args.sizes:
-        proc = subprocess.run([sys.executable, __file__, "--one", str(n), "--direct-steps", str(args.direct_steps),
-                               "--element-order", str(args.element_order)], capture_output=True, text=True, check=True)
+        proc = subprocess.run(
+            [
+                sys.executable,
+                __file__,
+                "--one",
+                str(n),
+                "--direct-steps",
+                str(args.direct_steps),
+                "--element-order",
+                str(args.element_order),
+            ],
+            capture_output=True,
+            text=True,
+            check=True,
+        )
         r = json.loads(proc.stdout.strip().splitlines()[-1])
-        line = (f"≈{n:>7d} tets ({args.element_order}-node): {r['tets']} tets, {r['dofs']} DOFs, {r['steps']} steps | assembly {r['assembly_s']:.1f} s, "
-                f"modal transient {r['modal_transient_s']:.1f} s, post-processing {r['postprocess_s']:.1f} s, "
-                f"total {r['total_s']:.1f} s ({r['per_step_ms']:.1f} ms/step after assembly) | peak RSS {r['peak_rss_MB']:.0f} MB"
-                f" | f1 {r['first_frequency_Hz']:.1f} Hz")
+        line = (
+            f"≈{n:>7d} tets ({args.element_order}-node): {r['tets']} tets, {r['dofs']} DOFs, {r['steps']} steps | "
+            f"assembly {r['assembly_s']:.1f} s, "
+            f"modal transient {r['modal_transient_s']:.1f} s, post-processing {r['postprocess_s']:.1f} s, "
+            f"total {r['total_s']:.1f} s ({r['per_step_ms']:.1f} ms/step after assembly) | "
+            f"peak RSS {r['peak_rss_MB']:.0f} MB"
+            f" | f1 {r['first_frequency_Hz']:.1f} Hz"
+        )
         if "direct_per_step_ms" in r:
             line += f" | direct Newmark {r['direct_per_step_ms']:.1f} ms/step"
         print(line, flush=True)

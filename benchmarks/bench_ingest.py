@@ -1,7 +1,8 @@
 """Time the CT front end on the default phantom: generation, DICOM write, ingest.
 
 Run: ``python benchmarks/bench_ingest.py [--repeat 3] [--syntax all] [--fov-mm 100]``
-(``--fov-mm 500 --repeat 1 --syntax explicit_vr_little_endian``: a 512 × 512 matrix like the paper's CT). Prints the best of
+(``--fov-mm 500 --repeat 1 --syntax explicit_vr_little_endian``: a 512 × 512 matrix like the paper's CT).
+Prints the best of
 ``--repeat`` wall times (s) for phantom generation (in memory), writing the DICOM series,
 and ingest (read + checks + HU + NRRD/JSON), per transfer syntax, plus the series size.
 Target (issue 3): generation in a few seconds; phantom DICOM → materials ≤ 60 s overall.
@@ -14,8 +15,8 @@ import tempfile
 import time
 from pathlib import Path
 
-from pipeline.dicom_io import TRANSFER_SYNTAXES, ingest_ct, write_ct_series
-from pipeline.phantom import forearm_phantom, synthetic_patient_tags
+from pipeline.ct.dicom_io import TRANSFER_SYNTAXES, ingest_ct, write_ct_series
+from pipeline.ct.phantom import forearm_phantom, synthetic_patient_tags
 
 
 def best_of(repeat: int, func):
@@ -40,12 +41,21 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         for syntax in syntaxes:
             folder, out = Path(tmp) / syntax / "dicom", Path(tmp) / syntax / "ct"
-            write_s, _ = best_of(args.repeat, lambda: write_ct_series(
-                folder, phantom.hu, phantom.affine, synthetic_patient_tags(0), "bench", transfer_syntax=syntax))
+            write_s, _ = best_of(
+                args.repeat,
+                lambda folder=folder, syntax=syntax: write_ct_series(
+                    folder, phantom.hu, phantom.affine, synthetic_patient_tags(0), "bench", transfer_syntax=syntax
+                ),
+            )
             size_mb = sum(p.stat().st_size for p in folder.iterdir()) / 1e6
-            ingest_s, _ = best_of(args.repeat, lambda: ingest_ct(folder, out / "volume.nrrd", out / "metadata.json"))
-            print(f"{syntax:26s} DICOM write {write_s:5.2f} s  ingest {ingest_s:5.2f} s  "
-                  f"series {size_mb:5.1f} MB ({phantom.hu.shape[2]} files)")
+            ingest_s, _ = best_of(
+                args.repeat,
+                lambda folder=folder, out=out: ingest_ct(folder, out / "volume.nrrd", out / "metadata.json"),
+            )
+            print(
+                f"{syntax:26s} DICOM write {write_s:5.2f} s  ingest {ingest_s:5.2f} s  "
+                f"series {size_mb:5.1f} MB ({phantom.hu.shape[2]} files)"
+            )
 
 
 if __name__ == "__main__":

@@ -28,12 +28,14 @@ def collect_rule_benchmarks(work: Path) -> pd.DataFrame:
     rows = []
     for tsv in sorted((work / "results" / "benchmarks").rglob("*.tsv")):
         record = pd.read_csv(tsv, sep="\t").iloc[0]
-        rows.append({
-            "job": str(tsv.relative_to(work / "results" / "benchmarks").with_suffix("")),
-            "wall_s": float(record["s"]),
-            "max_rss_MB": float(record["max_rss"]) if record["max_rss"] != "-" else float("nan"),
-            "cpu_time_s": float(record["cpu_time"]) if "cpu_time" in record else float("nan"),
-        })
+        rows.append(
+            {
+                "job": str(tsv.relative_to(work / "results" / "benchmarks").with_suffix("")),
+                "wall_s": float(record["s"]),
+                "max_rss_MB": float(record["max_rss"]) if record["max_rss"] != "-" else float("nan"),
+                "cpu_time_s": float(record["cpu_time"]) if "cpu_time" in record else float("nan"),
+            }
+        )
     return pd.DataFrame(rows).sort_values("wall_s", ascending=False, kind="stable")
 
 

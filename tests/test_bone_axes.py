@@ -5,23 +5,30 @@ import json
 import numpy as np
 import pytest
 
-from pipeline.bone_axes import bone_axes, write_bone_axes
+from pipeline.mesh.bone_axes import bone_axes, write_bone_axes
 
-from conftest_mesh import mesh_config, phantom, phantom_mesh, phantom_reversed, phantom_segmentation, phantom_surface  # noqa: F401
-
-CONTRACT_KEYS = {"centroid_mm", "long_axis", "second_axis", "third_axis", "proximal_point_mm", "distal_point_mm",
-                 "length_mm", "distal_end"}
+CONTRACT_KEYS = {
+    "centroid_mm",
+    "long_axis",
+    "second_axis",
+    "third_axis",
+    "proximal_point_mm",
+    "distal_point_mm",
+    "length_mm",
+    "distal_end",
+}
 
 
 def _cone(direction, wide_at_high_end=True, n=20000, seed=0):
-    """Points of a solid truncated cone of length 200 along ``direction``, radius 5 → 15 mm, and their volume weights."""
+    """Points of a solid truncated cone of length 200 along ``direction``, radius 5 → 15 mm, and their weights."""
     rng = np.random.default_rng(seed)
     s = rng.uniform(0, 200, n)
     radius = 5 + 10 * (s / 200 if wide_at_high_end else 1 - s / 200)
     r = radius * np.sqrt(rng.uniform(0, 1, n))
     phi = rng.uniform(0, 2 * np.pi, n)
     d = np.asarray(direction, float) / np.linalg.norm(direction)
-    u = np.cross(d, [0.3, 0.5, 0.8]); u /= np.linalg.norm(u)
+    u = np.cross(d, [0.3, 0.5, 0.8])
+    u /= np.linalg.norm(u)
     v = np.cross(d, u)
     points = s[:, None] * d + (r * np.cos(phi))[:, None] * u + (r * np.sin(phi))[:, None] * v + [10.0, -20.0, 300.0]
     return points, radius**2  # uniform in s, so each point stands for a slab of area π r²

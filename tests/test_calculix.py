@@ -1,6 +1,6 @@
 """CalculiX deck writer, runner and parser, verified on closed-form mechanics.
 
-Every case writes a deck with :mod:`pipeline.calculix_inp`, runs the real
+Every case writes a deck with :mod:`pipeline.calculix.inp`, runs the real
 ``ccx`` (Debian ``calculix-ccx``, installed by ``.ci/run``) and compares its
 parsed results with beam/bar theory, so the writer (units, materials, loads,
 node order, amplitude, dynamic step) is verified independently of our solver.
@@ -13,35 +13,38 @@ import numpy as np
 import pytest
 import skfem
 
-from pipeline.calculix_inp import (
+from pipeline.calculix.inp import (
     TET10_EDGES,
     Analysis,
     DeckError,
     LoadCase,
     model_deck,
     write_mesh_inp,
-    write_mesh_inp_from_vtu,
     write_model_inp,
 )
-from pipeline.calculix_results import (
+from pipeline.calculix.results import (
     CcxError,
     CcxNotFoundError,
+    ccx_to_fe_order,
     element_history,
     nodal_history,
     parse_dat,
     run_ccx,
-    von_mises_MPa,
 )
-from pipeline.tetmesh import tet_volumes_mm3
+from pipeline.fe.strain_stress import von_mises_MPa
+from pipeline.mesh.materials import write_mesh_inp_from_vtu
+from pipeline.tetra import tet_volumes_mm3
 
 TET_FACES = np.array([[0, 1, 2], [0, 1, 3], [0, 2, 3], [1, 2, 3]])
 
 
 def box_tets(length_mm: float, width_mm: float, n_long: int, n_across: int) -> tuple[np.ndarray, np.ndarray]:
     """Structured 4-node tet mesh of a bar along x (6 tets per cube), positively oriented."""
-    mesh = skfem.MeshTet.init_tensor(np.linspace(0, length_mm, n_long + 1),
-                                     np.linspace(0, width_mm, n_across + 1),
-                                     np.linspace(0, width_mm, n_across + 1))
+    mesh = skfem.MeshTet.init_tensor(
+        np.linspace(0, length_mm, n_long + 1),
+        np.linspace(0, width_mm, n_across + 1),
+        np.linspace(0, width_mm, n_across + 1),
+    )
     points, tets = mesh.p.T.copy(), mesh.t.T.copy()
     flip = tet_volumes_mm3(points, tets) < 0
     tets[flip] = tets[flip][:, [0, 2, 1, 3]]
@@ -96,8 +99,16 @@ def test_layered_axial_bar_c3d4_stress_is_F_over_A_and_elongation_sums_layers(tm
     fixed = np.flatnonzero(np.isclose(points[:, 0], 0.0))
     deck = tmp_path / "bar.inp"
     # ν = 0: layers of different E then contract alike, so the series formula is exact for 4-node tets
-    write_model_inp(deck, points, tets, E, np.zeros(len(tets)), np.full(len(tets), 1.8e-9),
-                    constant_load(fixed, force), static_only())
+    write_model_inp(
+        deck,
+        points,
+        tets,
+        E,
+        np.zeros(len(tets)),
+        np.full(len(tets), 1.8e-9),
+        constant_load(fixed, force),
+        static_only(),
+    )
     run = run_ccx(deck)
     _, u = nodal_history(run.blocks, n_nodes=len(points))
     _, s = element_history(run.blocks, len(tets))
@@ -118,14 +129,23 @@ def test_cantilever_c3d10_tip_deflection_matches_timoshenko(tmp_path):
     fixed = np.flatnonzero(np.isclose(points[:, 0], 0.0))
     n = len(cells)
     deck = tmp_path / "cantilever.inp"
-    write_model_inp(deck, points, cells, np.full(n, E), np.full(n, nu), np.full(n, 1.8e-9),
-                    constant_load(fixed, force), static_only())
+    write_model_inp(
+        deck,
+        points,
+        cells,
+        np.full(n, E),
+        np.full(n, nu),
+        np.full(n, 1.8e-9),
+        constant_load(fixed, force),
+        static_only(),
+    )
     _, u = nodal_history(run_ccx(deck).blocks, n_nodes=len(points))
     inertia_mm4 = width**4 / 12.0
     shear_factor = 10.0 * (1.0 + nu) / (12.0 + 11.0 * nu)  # rectangle (Cowper)
     shear_modulus_MPa = E / (2.0 * (1.0 + nu))
-    timoshenko_mm = (force_N * length**3 / (3.0 * E * inertia_mm4)
-                     + force_N * length / (shear_factor * shear_modulus_MPa * width**2))
+    timoshenko_mm = force_N * length**3 / (3.0 * E * inertia_mm4) + force_N * length / (
+        shear_factor * shear_modulus_MPa * width**2
+    )
     centre = np.flatnonzero(tip(points) & np.isclose(points[:, 1], width / 2) & np.isclose(points[:, 2], width / 2))
     assert u[-1, centre[0], 1] == pytest.approx(timoshenko_mm, rel=0.02)
 
@@ -140,11 +160,20 @@ def test_suddenly_applied_axial_load_peaks_at_twice_static_after_half_period(tmp
     fixed = np.flatnonzero(np.isclose(points[:, 0], 0.0))
     half_period_s = 2.0 * length / np.sqrt(E / rho)
     dt = half_period_s / 100.0
-    load = LoadCase(fixed_nodes=fixed, nodal_force_N=force, time_s=np.array([0.0, 1.0]),
-                    grf_N=np.array([force_N, force_N]))
+    load = LoadCase(
+        fixed_nodes=fixed, nodal_force_N=force, time_s=np.array([0.0, 1.0]), grf_N=np.array([force_N, force_N])
+    )
     deck = tmp_path / "step.inp"
-    write_model_inp(deck, points, tets, np.full(n, E), np.zeros(n), np.full(n, rho), load,
-                    Analysis(dt_s=dt, n_steps=150, static_grf_N=force_N))
+    write_model_inp(
+        deck,
+        points,
+        tets,
+        np.full(n, E),
+        np.zeros(n),
+        np.full(n, rho),
+        load,
+        Analysis(dt_s=dt, n_steps=150, static_grf_N=force_N),
+    )
     t, u = nodal_history(run_ccx(deck).blocks, n_nodes=len(points))
     tip_history = u[:, tip(points), 0].mean(axis=1)
     dynamic, static = tip_history[:-1], tip_history[-1]
@@ -170,9 +199,19 @@ def test_mesh_inp_from_vtu_round_trips_through_meshio(tmp_path):
     n = len(cells)
     E = np.linspace(600.0, 12000.0, n)
     vtu = tmp_path / "radius_tet10.vtu"
-    meshio.write(vtu, meshio.Mesh(points, [("tetra10", cells)],
-                                  cell_data={"E_MPa": [E], "nu": [np.full(n, 0.3)],
-                                             "density_kg_m3": [np.full(n, 1800.0)], "hu": [np.zeros(n)]}))
+    meshio.write(
+        vtu,
+        meshio.Mesh(
+            points,
+            [("tetra10", cells)],
+            cell_data={
+                "E_MPa": [E],
+                "nu": [np.full(n, 0.3)],
+                "density_kg_m3": [np.full(n, 1800.0)],
+                "hu": [np.zeros(n)],
+            },
+        ),
+    )
     inp = tmp_path / "radius.inp"
     write_mesh_inp_from_vtu(vtu, inp)
     back = meshio.read(inp, file_format="abaqus")
@@ -204,8 +243,10 @@ def test_mesh_deck_is_usable_through_include_in_a_users_own_deck(tmp_path):
     [
         (lambda p, c, E: (p, c[:, [0, 2, 1, 3, 6, 5, 4, 7, 9, 8]], E), "inverted"),
         (lambda p, c, E: (p, c[:, [0, 1, 2, 3, 4, 5, 6, 7, 9, 8]], E), "gmsh swaps"),
-        (lambda p, c, E: (p, c, np.where(np.arange(len(E)) == 3, 0.0, E)),
-         r"E_MPa <= 0 in 1 elements \(first: element 4\)"),
+        (
+            lambda p, c, E: (p, c, np.where(np.arange(len(E)) == 3, 0.0, E)),
+            r"E_MPa <= 0 in 1 elements \(first: element 4\)",
+        ),
     ],
 )
 def test_bad_meshes_are_refused_with_the_reason(tmp_path, change, message):
@@ -222,8 +263,15 @@ def test_model_without_fixed_nodes_is_refused():
     force[-1, 0] = 1.0
     n = len(tets)
     with pytest.raises(DeckError, match="fixed_nodes is empty"):
-        model_deck(points, tets, np.full(n, 1e3), np.full(n, 0.3), np.full(n, 1e-9),
-                   constant_load(np.array([], dtype=int), force), static_only())
+        model_deck(
+            points,
+            tets,
+            np.full(n, 1e3),
+            np.full(n, 0.3),
+            np.full(n, 1e-9),
+            constant_load(np.array([], dtype=int), force),
+            static_only(),
+        )
 
 
 def test_ccx_error_names_the_deck_and_quotes_ccx(tmp_path):
@@ -253,5 +301,5 @@ def test_parser_reads_fortran_exponents_and_integration_points(tmp_path):
     t, u = nodal_history(blocks)
     np.testing.assert_allclose(u[0], [[1.0, 2.5e-100, -0.3], [0, 0, 4.0]])
     _, s = element_history(blocks, 1)
-    np.testing.assert_allclose(von_mises_MPa(s[0, 0]), [100.0, np.sqrt(3.0) * 10.0])
+    np.testing.assert_allclose(von_mises_MPa(ccx_to_fe_order(s[0, 0])), [100.0, np.sqrt(3.0) * 10.0])
     assert t.tolist() == [1.0]

@@ -2,7 +2,7 @@
 
 Issue 4 asks for max |u| and max σ_vM within 1 % static and the transient
 peak within 2 %. The model is exported with
-:func:`pipeline.calculix_inp.write_fe_model_inp`, so ccx sees exactly our
+:func:`pipeline.calculix.inp.write_fe_model_inp`, so ccx sees exactly our
 nodes, cells, per-element materials, fixed nodes, nodal load vector and
 resampled GRF. Like is compared with like: nodal displacements node by node
 (midside nodes included); stresses per element as the volume average, which
@@ -17,9 +17,9 @@ import numpy as np
 import pytest
 from test_calculix import box_tets
 
-from pipeline.calculix_inp import write_fe_frequency_inp, write_fe_model_inp
-from pipeline.calculix_results import element_history, nodal_history, run_ccx, von_mises_MPa
+from pipeline.calculix.results import ccx_to_fe_order, element_history, nodal_history, run_ccx
 from pipeline.fe import dynamics, strain_stress
+from pipeline.fe.export import write_fe_frequency_inp, write_fe_model_inp
 from pipeline.fe.loads import load_history
 from pipeline.fe.model import build_model
 
@@ -47,14 +47,28 @@ def solved(order: int, tmp_path_factory):
     rng = np.random.default_rng(4)
     E_MPa = rng.uniform(600.0, 12000.0, len(tets))  # the paper's range, element by element
     density_kg_m3 = rng.uniform(1000.0, 1900.0, len(tets))
-    axes = {"long_axis": [1.0, 0, 0], "second_axis": [0, 1.0, 0], "third_axis": [0, 0, 1.0],
-            "proximal_point_mm": [0, 0, 0], "length_mm": length_mm}
-    model = build_model(points, tets, E_MPa, np.full(len(tets), 0.3), density_kg_m3, axes, element_order=order,
-                        fixed_length_mm=1.0, load_length_mm=1.0, phi_arm_deg=15.0)
+    axes = {
+        "long_axis": [1.0, 0, 0],
+        "second_axis": [0, 1.0, 0],
+        "third_axis": [0, 0, 1.0],
+        "proximal_point_mm": [0, 0, 0],
+        "length_mm": length_mm,
+    }
+    model = build_model(
+        points,
+        tets,
+        E_MPa,
+        np.full(len(tets), 0.3),
+        density_kg_m3,
+        axes,
+        element_order=order,
+        fixed_length_mm=1.0,
+        load_length_mm=1.0,
+        phi_arm_deg=15.0,
+    )
     history = load_history(*grf_pulse(), dt_s=dt_s, end_fraction_of_peak=0.2)
     deck = tmp_path_factory.mktemp(f"c3d{order}") / "model.inp"
-    write_fe_model_inp(deck, model, history, rayleigh_alpha_per_s=RAYLEIGH_ALPHA_PER_S,
-                       rayleigh_beta_s=RAYLEIGH_BETA_S)
+    write_fe_model_inp(deck, model, history, rayleigh_alpha_per_s=RAYLEIGH_ALPHA_PER_S, rayleigh_beta_s=RAYLEIGH_BETA_S)
     write_fe_frequency_inp(deck.with_name("modes.inp"), model, N_MODES)
     run = run_ccx(deck)
     n_nodes, n_elements = len(model.node_coords_mm), len(model.E_MPa)
@@ -69,14 +83,15 @@ def solved(order: int, tmp_path_factory):
         "model": model,
         "u_static": model.nodal(static),
         "vm_static": strain_stress.von_mises_MPa(
-            strain_stress.stress_MPa((model.strain_op @ static).reshape(-1, 6), model.E_MPa, model.nu)),
+            strain_stress.stress_MPa((model.strain_op @ static).reshape(-1, 6), model.E_MPa, model.nu)
+        ),
         "u_dyn": np.moveaxis(u_direct[..., 1:], -1, 0),  # ccx prints increments 1..n, not the start
         "vm_dyn": strain_stress.von_mises_MPa(strain_stress.stress_MPa(strains, model.E_MPa, model.nu))[:, 1:].T,
         "history": history,
         "u_ccx_static": u_ccx[-1],
         "u_ccx_dyn": u_ccx[:-1],
-        "vm_ccx_static": von_mises_MPa(s_ccx[-1].mean(axis=1)),
-        "vm_ccx_dyn": von_mises_MPa(s_ccx[:-1].mean(axis=2)),
+        "vm_ccx_static": strain_stress.von_mises_MPa(ccx_to_fe_order(s_ccx[-1].mean(axis=1))),
+        "vm_ccx_dyn": strain_stress.von_mises_MPa(ccx_to_fe_order(s_ccx[:-1].mean(axis=2))),
         "f_ccx_Hz": run_ccx(deck.with_name("modes.inp")).frequencies_Hz,
     }
 
@@ -112,8 +127,9 @@ def test_transient_peaks_within_2_percent_of_ccx_dynamic(case):
 
 def test_modal_fast_path_matches_ccx_dynamic_within_2_percent(case):
     model, history = case["model"], case["history"]
-    modal, _ = dynamics.transient_modal(model, history.t_s, history.force_N, RAYLEIGH_ALPHA_PER_S,
-                                        RAYLEIGH_BETA_S, n_modes=12)
+    modal, _ = dynamics.transient_modal(
+        model, history.t_s, history.force_N, RAYLEIGH_ALPHA_PER_S, RAYLEIGH_BETA_S, n_modes=12
+    )
     u_modal = (modal.vectors @ modal.coeffs).reshape(len(model.node_coords_mm), 3, -1)[..., 1:]
     peak_modal = np.linalg.norm(u_modal, axis=1).max()
     assert peak_modal == pytest.approx(np.linalg.norm(case["u_ccx_dyn"], axis=2).max(), rel=0.02)

@@ -13,21 +13,49 @@ from pathlib import Path
 import numpy as np
 import pydicom
 import pytest
-
-from pipeline.phantom import synthetic_patient_tags, write_phantom_dataset
-from pipeline.volume_io import read_volume
 from workflow_utils import make_workdir, run_snakemake
+
+from pipeline.ct.phantom import synthetic_patient_tags, write_phantom_dataset
+from pipeline.ct.volume_io import read_volume
 
 SEED = 7
 DATASET = "deid_phantom"
 USER_DATASET = "user_ct"
-IDENTIFYING = ["PatientName", "PatientID", "PatientBirthDate", "OtherPatientIDs", "InstitutionName",
-               "InstitutionAddress", "ReferringPhysicianName", "OperatorsName", "StationName", "AccessionNumber",
-               "StudyID", "StudyDate", "StudyTime", "SeriesTime"]
+IDENTIFYING = [
+    "PatientName",
+    "PatientID",
+    "PatientBirthDate",
+    "OtherPatientIDs",
+    "InstitutionName",
+    "InstitutionAddress",
+    "ReferringPhysicianName",
+    "OperatorsName",
+    "StationName",
+    "AccessionNumber",
+    "StudyID",
+    "StudyDate",
+    "StudyTime",
+    "SeriesTime",
+]
 UID_KEYWORDS = ["StudyInstanceUID", "SeriesInstanceUID", "FrameOfReferenceUID", "SOPInstanceUID"]
-ALLOWED_METADATA = {"modality", "manufacturer", "manufacturer_model", "kvp", "convolution_kernel",
-                    "slice_thickness_mm", "slice_count", "size", "spacing_mm", "orientation", "affine",
-                    "transfer_syntaxes", "hu_range", "repaired_slices", "skipped_files", "pixel_sha256"}
+ALLOWED_METADATA = {
+    "modality",
+    "manufacturer",
+    "manufacturer_model",
+    "kvp",
+    "convolution_kernel",
+    "slice_thickness_mm",
+    "slice_count",
+    "size",
+    "spacing_mm",
+    "orientation",
+    "affine",
+    "transfer_syntaxes",
+    "hu_range",
+    "repaired_slices",
+    "skipped_files",
+    "pixel_sha256",
+}
 
 
 def identifying_values(dicom_dir: Path, seed: int) -> set[bytes]:
@@ -49,8 +77,8 @@ def _searchable(path: Path) -> list[bytes]:
     data = path.read_bytes()
     chunks = [data]
     header_end = data.find(b"\n\n")
-    if path.suffix == ".nrrd" and data[header_end + 2:header_end + 4] == b"\x1f\x8b":
-        chunks.append(gzip.decompress(data[header_end + 2:]))
+    if path.suffix == ".nrrd" and data[header_end + 2 : header_end + 4] == b"\x1f\x8b":
+        chunks.append(gzip.decompress(data[header_end + 2 :]))
     return chunks
 
 
@@ -70,11 +98,22 @@ def files_containing(root: Path, values: set[bytes]) -> dict[str, list[str]]:
 def workflow_run(tmp_path_factory):
     """The phantom dataset plus a user dataset (an RLE series in descending order) in one workflow run."""
     root = tmp_path_factory.mktemp("deid")
-    write_phantom_dataset(root / "user_ct", root / "user_truth.nrrd", seed=SEED, transfer_syntax="rle_lossless",
-                          slice_order="descending", length_mm=60, pixel_mm=2.0, slice_mm=3.0, fov_mm=60)
+    write_phantom_dataset(
+        root / "user_ct",
+        root / "user_truth.nrrd",
+        seed=SEED,
+        transfer_syntax="rle_lossless",
+        slice_order="descending",
+        length_mm=60,
+        pixel_mm=2.0,
+        slice_mm=3.0,
+        fov_mm=60,
+    )
     datasets = {DATASET: {"phantom": {"seed": SEED}}, USER_DATASET: {"dicom_dir": str(root / "user_ct")}}
     work = make_workdir(root, replace={"datasets": datasets})
-    run_snakemake(work, *[f"results/{name}/ct/{leaf}" for name in datasets for leaf in ("volume.nrrd", "metadata.json")])
+    run_snakemake(
+        work, *[f"results/{name}/ct/{leaf}" for name in datasets for leaf in ("volume.nrrd", "metadata.json")]
+    )
     return work
 
 
@@ -88,13 +127,15 @@ def test_phantom_series_carries_the_fake_identifiers(workflow_run):
 
 
 def test_no_identifier_reaches_results(workflow_run):
-    values = (identifying_values(workflow_run / "resources" / "phantom" / DATASET / "dicom", SEED)
-              | identifying_values(workflow_run.parent / "user_ct", SEED))
+    values = identifying_values(workflow_run / "resources" / "phantom" / DATASET / "dicom", SEED) | identifying_values(
+        workflow_run.parent / "user_ct", SEED
+    )
     results = workflow_run / "results"
     written = sorted(p.relative_to(results).as_posix() for p in results.rglob("*") if p.is_file())
     timings = [name for name in written if name.startswith("benchmarks/")]  # Snakemake's per-job timing files
     assert [name for name in written if name not in timings] == [
-        f"{name}/ct/{leaf}" for name in (DATASET, USER_DATASET) for leaf in ("metadata.json", "volume.nrrd")]
+        f"{name}/ct/{leaf}" for name in (DATASET, USER_DATASET) for leaf in ("metadata.json", "volume.nrrd")
+    ]
     assert len(timings) == 3  # scanned below like every other output
     assert files_containing(results, values) == {}
     for name in (DATASET, USER_DATASET):

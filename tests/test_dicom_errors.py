@@ -6,9 +6,9 @@ import numpy as np
 import pydicom
 import pytest
 
-from pipeline.dicom_io import DicomSeriesError, ingest_ct, write_ct_series
-from pipeline.phantom import synthetic_patient_tags, write_phantom_dataset
-from pipeline.volume_io import read_volume
+from pipeline.ct.dicom_io import DicomSeriesError, ingest_ct, write_ct_series
+from pipeline.ct.phantom import synthetic_patient_tags, write_phantom_dataset
+from pipeline.ct.volume_io import read_volume
 
 SMALL = dict(length_mm=60, pixel_mm=2.0, slice_mm=3.0, fov_mm=60)
 
@@ -73,22 +73,33 @@ def test_several_series_need_series_uid(series, tmp_path, pristine):
 
 def test_missing_slice_names_the_gap(series, tmp_path):
     slice_file(series, 7).unlink()
-    fails(series, tmp_path, r"missing slice between files .*CT0007\.dcm .* and .*CT0009\.dcm .*gap 6\.000 mm, "
-                            r"expected 3\.000 mm")
+    fails(
+        series,
+        tmp_path,
+        r"missing slice between files .*CT0007\.dcm .* and .*CT0009\.dcm .*gap 6\.000 mm, "
+        r"expected 3\.000 mm",
+    )
 
 
 def test_duplicate_slice(series, tmp_path):
     shutil.copy(slice_file(series, 5), series / "copy_of_slice.dcm")
-    fails(series, tmp_path, r"CT0006\.dcm.*copy_of_slice\.dcm.*duplicate slice position|"
-                            r"copy_of_slice\.dcm.*CT0006\.dcm.*duplicate slice position")
+    fails(
+        series,
+        tmp_path,
+        r"CT0006\.dcm.*copy_of_slice\.dcm.*duplicate slice position|"
+        r"copy_of_slice\.dcm.*CT0006\.dcm.*duplicate slice position",
+    )
 
 
-@pytest.mark.parametrize("keyword,value,shown", [
-    ("Rows", 20, "Rows 20 differs from 30"),
-    ("Columns", 31, "Columns 31 differs from 30"),
-    ("PixelSpacing", ["2.5", "2.5"], r"PixelSpacing \[2\.5, 2\.5\] differs from \[2, 2\]"),
-    ("ImageOrientationPatient", ["1", "0", "0", "0", "0", "-1"], "ImageOrientationPatient .* differs"),
-])
+@pytest.mark.parametrize(
+    "keyword,value,shown",
+    [
+        ("Rows", 20, "Rows 20 differs from 30"),
+        ("Columns", 31, "Columns 31 differs from 30"),
+        ("PixelSpacing", ["2.5", "2.5"], r"PixelSpacing \[2\.5, 2\.5\] differs from \[2, 2\]"),
+        ("ImageOrientationPatient", ["1", "0", "0", "0", "0", "-1"], "ImageOrientationPatient .* differs"),
+    ],
+)
 def test_inconsistent_geometry_between_files(series, tmp_path, keyword, value, shown):
     edit(slice_file(series, 3), lambda ds: setattr(ds, keyword, value))
     fails(series, tmp_path, rf"file .*CT0004\.dcm: {shown}")
@@ -101,6 +112,7 @@ def test_localizer_in_the_series_is_skipped_and_multi_frame_refused(series, tmp_
     def make_scout(ds):
         ds.ImageType = ["ORIGINAL", "PRIMARY", "LOCALIZER"]
         ds.ImageOrientationPatient = ["1", "0", "0", "0", "0", "-1"]
+
     edit(scout, make_scout)
     metadata = ingest_ct(series, tmp_path / "ok" / "v.nrrd", tmp_path / "ok" / "m.json")
     assert metadata["skipped_files"] == 1
@@ -148,10 +160,12 @@ def test_truncated_pixel_data(series, tmp_path, pristine):
 
 def blank(path, rows, cols):
     """Replace part of a slice by air (stored 24 = −1000 HU), as a failed reconstruction or export does."""
+
     def change(ds):
         pixels = ds.pixel_array.copy()
         pixels[rows, cols] = 24
         ds.PixelData = pixels.tobytes()
+
     edit(path, change)
 
 
@@ -161,8 +175,12 @@ def test_partly_blanked_slice_is_an_error_unless_repair_is_allowed(series, tmp_p
     reference, _ = read_volume(tmp_path / "ref" / "v.nrrd")
     k, rows, cols = 12, slice(8, 20), slice(5, 17)  # j rows, i columns: across radius, ulna and muscle
     blank(slice_file(series, k), rows, cols)
-    fails(series, tmp_path, rf"partly blanked slices: slice {k} \(file .*CT0013\.dcm, \d+ mm² of air where its "
-                            r"neighbours have tissue\); set config key ct\.repair_blanked_slices: true")
+    fails(
+        series,
+        tmp_path,
+        rf"partly blanked slices: slice {k} \(file .*CT0013\.dcm, \d+ mm² of air where its "
+        r"neighbours have tissue\); set config key ct\.repair_blanked_slices: true",
+    )
 
     out = tmp_path / "repaired"
     metadata = ingest_ct(series, out / "v.nrrd", out / "m.json", repair_blanked_slices=True)

@@ -11,9 +11,9 @@ import pydicom
 import pytest
 from pydicom.uid import CTImageStorage
 
-from pipeline.dicom_io import ingest_ct, pixel_sha256, write_ct_series
-from pipeline.phantom import LABEL_RADIUS, synthetic_patient_tags, write_phantom_dataset
-from pipeline.volume_io import VolumeFormatError, read_volume, write_volume
+from pipeline.ct.dicom_io import ingest_ct, pixel_sha256, write_ct_series
+from pipeline.ct.phantom import LABEL_RADIUS, synthetic_patient_tags, write_phantom_dataset
+from pipeline.ct.volume_io import VolumeFormatError, read_volume, write_volume
 
 SMALL = dict(length_mm=60, pixel_mm=2.0, slice_mm=3.0, fov_mm=60)
 SMALL_J2K = dict(SMALL, fov_mm=64, pixel_mm=1.0)  # openjpeg needs >= 32 pixels a side
@@ -93,14 +93,18 @@ def test_slices_are_sorted_by_position_not_file_name_or_instance_number(tmp_path
     assert np.array_equal(hu_asc, hu_desc) and np.array_equal(affine_asc, affine_desc)
 
 
-@pytest.mark.parametrize("syntax,name", [
-    ("rle_lossless", "RLE Lossless"),
-    ("jpeg2000_lossless", "JPEG 2000 Image Compression (Lossless Only)"),
-    ("jpegls_lossless", "JPEG-LS Lossless Image Compression"),
-])
+@pytest.mark.parametrize(
+    "syntax,name",
+    [
+        ("rle_lossless", "RLE Lossless"),
+        ("jpeg2000_lossless", "JPEG 2000 Image Compression (Lossless Only)"),
+        ("jpegls_lossless", "JPEG-LS Lossless Image Compression"),
+    ],
+)
 def test_compressed_series_round_trip_losslessly(tmp_path, syntax, name):
-    phantom = write_phantom_dataset(tmp_path / "dicom", tmp_path / "t.nrrd", seed=1, transfer_syntax=syntax,
-                                    **SMALL_J2K)
+    phantom = write_phantom_dataset(
+        tmp_path / "dicom", tmp_path / "t.nrrd", seed=1, transfer_syntax=syntax, **SMALL_J2K
+    )
     header = pydicom.dcmread(next((tmp_path / "dicom").glob("*.dcm")), stop_before_pixels=True)
     assert header.file_meta.TransferSyntaxUID.name == name
     hu, affine, metadata = ingest(tmp_path / "dicom", tmp_path / "out")
@@ -120,8 +124,11 @@ def test_outputs_are_byte_identical_for_identical_inputs(tmp_path):
         ingest(tmp_path / run / "dicom", tmp_path / run / "ct")
 
     def digests(folder):
-        return {p.relative_to(folder).as_posix(): hashlib.sha256(p.read_bytes()).hexdigest()
-                for p in sorted(folder.rglob("*")) if p.is_file()}
+        return {
+            p.relative_to(folder).as_posix(): hashlib.sha256(p.read_bytes()).hexdigest()
+            for p in sorted(folder.rglob("*"))
+            if p.is_file()
+        }
 
     assert digests(tmp_path / "a") == digests(tmp_path / "b")
     assert len(digests(tmp_path / "a")) == len(list((tmp_path / "a" / "dicom").glob("*.dcm"))) + 3
@@ -132,7 +139,7 @@ def test_non_dicom_files_are_skipped_with_a_warning(tmp_path, caplog):
     (tmp_path / "dicom" / "notes.txt").write_text("scan protocol")
     (tmp_path / "dicom" / "extra").mkdir()
     (tmp_path / "dicom" / "extra" / "README").write_bytes(b"\x00" * 200)
-    with caplog.at_level(logging.WARNING, logger="pipeline.dicom_io"):
+    with caplog.at_level(logging.WARNING, logger="pipeline.ct.dicom_io"):
         _, _, metadata = ingest(tmp_path / "dicom", tmp_path / "out")
     assert metadata["skipped_files"] == 2
     warned = " ".join(r.getMessage() for r in caplog.records)
@@ -141,8 +148,11 @@ def test_non_dicom_files_are_skipped_with_a_warning(tmp_path, caplog):
 
 def test_read_volume_converts_ras_nrrd_to_lps(tmp_path):
     data = np.arange(24, dtype=np.int16).reshape(2, 3, 4)
-    header = {"space": "right-anterior-superior", "space directions": np.diag([0.5, 0.7, 2.0]),
-              "space origin": np.array([10.0, -20.0, 30.0])}
+    header = {
+        "space": "right-anterior-superior",
+        "space directions": np.diag([0.5, 0.7, 2.0]),
+        "space origin": np.array([10.0, -20.0, 30.0]),
+    }
     nrrd.write(str(tmp_path / "ras.nrrd"), data, header)
     array, affine = read_volume(tmp_path / "ras.nrrd")
     assert np.array_equal(array, data)
@@ -165,12 +175,14 @@ def test_datasets_and_ct_config_blocks():
     assert phantom["phantom"]["pixel_mm"] == 0.977 and phantom["phantom"]["slice_mm"] == 1.5
     assert dicom["series_uid"] is None and dicom["seed_mm"] is None and dicom["distal_end"] is None
     assert config["ct"]["repair_blanked_slices"] is False
-    for bad, key in [({"datasets": {"x": {"dicom_dir": "/ct", "phantom": {}}}}, "datasets.x"),
-                     ({"datasets": {"x": {"series_uid": "1.2"}}}, "datasets.x"),
-                     ({"datasets": {"x/y": {"dicom_dir": "/ct"}}}, "datasets"),
-                     ({"datasets": {"x": {"dicom_dir": "/ct", "roi_mm": [[0, 1], [0, 1]]}}}, "datasets.x.roi_mm"),
-                     ({"datasets": {"x": {"phantom": {"lenght_mm": 9}}}}, "datasets.x.phantom.lenght_mm"),
-                     ({"ct": {"blank_air_hu": 10}}, "ct.blank_air_hu")]:
+    for bad, key in [
+        ({"datasets": {"x": {"dicom_dir": "/ct", "phantom": {}}}}, "datasets.x"),
+        ({"datasets": {"x": {"series_uid": "1.2"}}}, "datasets.x"),
+        ({"datasets": {"x/y": {"dicom_dir": "/ct"}}}, "datasets"),
+        ({"datasets": {"x": {"dicom_dir": "/ct", "roi_mm": [[0, 1], [0, 1]]}}}, "datasets.x.roi_mm"),
+        ({"datasets": {"x": {"phantom": {"lenght_mm": 9}}}}, "datasets.x.phantom.lenght_mm"),
+        ({"ct": {"blank_air_hu": 10}}, "ct.blank_air_hu"),
+    ]:
         with pytest.raises(ConfigError, match=rf"^config key {key}[ :]"):
             validate_config(bad)
 

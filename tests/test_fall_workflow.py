@@ -6,7 +6,6 @@ import shutil
 import pandas as pd
 import pytest
 import yaml
-
 from workflow_utils import REPO, make_workdir, run_snakemake
 
 pytestmark = pytest.mark.e2e
@@ -81,18 +80,24 @@ def test_reruns_follow_config_and_library_code(workflow_run):
     assert planned_rules(work) == {"fall_summary", "fall_figures", "fall_all"}
     (work / "config" / "config.yaml").write_text(config_text)
 
-    figures = work / "src" / "pipeline" / "fall_figures.py"
+    figures = work / "src" / "pipeline" / "fall" / "figures.py"
     figures.write_text(figures.read_text() + "\n# edited\n")
     assert planned_rules(work) == {"fall_figures", "fall_all"}
-    model = work / "src" / "pipeline" / "fall_model.py"
+    model = work / "src" / "pipeline" / "fall" / "model.py"
     model.write_text(model.read_text() + "\n# edited\n")
     assert planned_rules(work) == FALL_RULES
 
 
-@pytest.mark.parametrize("fall, message", [
-    ({"subject": {"m2_kg": -7.4}}, "config key fall.subject.m2_kg: -7.4 is less than or equal to the minimum of 0"),
-    ({"grid": {"v0_m_s": [1.2]}}, "config key fall.mode: scenario v1.2_phi0 has v0_m_s = 1.2, which is not in fall.table2"),
-])
+@pytest.mark.parametrize(
+    "fall, message",
+    [
+        ({"subject": {"m2_kg": -7.4}}, "config key fall.subject.m2_kg: -7.4 is less than or equal to the minimum of 0"),
+        (
+            {"grid": {"v0_m_s": [1.2]}},
+            "config key fall.mode: scenario v1.2_phi0 has v0_m_s = 1.2, which is not in fall.table2",
+        ),
+    ],
+)
 def test_bad_config_fails_before_any_job(tmp_path, fall, message):
     work = make_workdir(tmp_path, overrides={"fall": fall})
     proc = run_snakemake(work, "fall_all", check=False)
@@ -102,9 +107,16 @@ def test_bad_config_fails_before_any_job(tmp_path, fall, message):
 
 
 def test_scenario_that_never_lands_fails_without_output(tmp_path):
-    work = make_workdir(tmp_path, overrides={"fall": {
-        "grid": {"v0_m_s": [1.5], "phi_arm_deg": [15]}, "t_max_s": 1.0,
-        "custom_scenarios": {"arms_up": {"theta2_const_deg": 170.0}}}})
+    work = make_workdir(
+        tmp_path,
+        overrides={
+            "fall": {
+                "grid": {"v0_m_s": [1.5], "phi_arm_deg": [15]},
+                "t_max_s": 1.0,
+                "custom_scenarios": {"arms_up": {"theta2_const_deg": 170.0}},
+            }
+        },
+    )
     proc = run_snakemake(work, "results/fall/summary.csv", check=False)
     assert proc.returncode != 0
     assert "fall scenario arms_up: the hand never reaches the ground within t_max_s = 1 s" in proc.stderr

@@ -9,13 +9,13 @@ import meshio
 import numpy as np
 import pandas as pd
 import pytest
+from test_fe_inputs import grf_table
 
 from pipeline.config import validate_config
 from pipeline.fe import geometry
 from pipeline.fe.case import run_case
 from pipeline.fe.errors import FEInputError
 from pipeline.fe.table3 import PAPER_TABLE3, write_table3
-from test_fe_inputs import grf_table
 
 FE_SCHEMA = "config/schemas/fe.schema.yaml"
 OUTPUTS = ("summary.json", "history.csv", "static.vtu", "peaks.vtu", "series.pvd")
@@ -28,22 +28,36 @@ def settings(**overrides):
 @pytest.fixture(scope="module")
 def inputs(tmp_path_factory):
     root = tmp_path_factory.mktemp("fe_inputs")
-    points, tets, axes = geometry.curved_tube(outer_radius_mm=10.0, inner_radius_mm=5.0, length_mm=200.0,
-                                              bow_mm=8.0, size_mm=5.0)
+    points, tets, axes = geometry.curved_tube(
+        outer_radius_mm=10.0, inner_radius_mm=5.0, length_mm=200.0, bow_mm=8.0, size_mm=5.0
+    )
     n = len(tets)
     rng = np.random.default_rng(1)
-    cell_data = {"E_MPa": rng.uniform(600.0, 12000.0, n), "nu": np.full(n, 0.3),
-                 "density_kg_m3": rng.uniform(1000.0, 1900.0, n), "hu": np.zeros(n)}
-    meshio.write(root / "radius.vtu", meshio.Mesh(points, [("tetra", tets)],
-                                                  cell_data={k: [v] for k, v in cell_data.items()}))
+    cell_data = {
+        "E_MPa": rng.uniform(600.0, 12000.0, n),
+        "nu": np.full(n, 0.3),
+        "density_kg_m3": rng.uniform(1000.0, 1900.0, n),
+        "hu": np.zeros(n),
+    }
+    meshio.write(
+        root / "radius.vtu", meshio.Mesh(points, [("tetra", tets)], cell_data={k: [v] for k, v in cell_data.items()})
+    )
     (root / "bone_axes.json").write_text(json.dumps(axes))
     grf_table(contact_row=5, n=300).to_csv(root / "grf.csv", index=False)
     return root
 
 
 def run(inputs, out, phi, cfg, mesh="radius.vtu"):
-    return run_case(str(inputs / mesh), str(inputs / "bone_axes.json"), str(inputs / "grf.csv"), cfg, phi,
-                    *(str(out / name) for name in OUTPUTS), str(out / "frames"), str(out / "model.inp"))
+    return run_case(
+        str(inputs / mesh),
+        str(inputs / "bone_axes.json"),
+        str(inputs / "grf.csv"),
+        cfg,
+        phi,
+        *(str(out / name) for name in OUTPUTS),
+        str(out / "frames"),
+        str(out / "model.inp"),
+    )
 
 
 @pytest.fixture(scope="module")
@@ -101,14 +115,26 @@ def test_slow_fall_pulse_is_quasi_static_and_bending_raises_stress(cases):
 def test_table3_rows_fracture_assessment_and_figures(inputs, cases, tmp_path):
     cfg, out = cases
     dirs = [out[phi][0] for phi in (30.0, 0.0)]  # out of order on purpose
-    table = write_table3([str(d / "summary.json") for d in dirs], [str(d / "peaks.vtu") for d in dirs],
-                         str(inputs / "bone_axes.json"), cfg,
-                         str(tmp_path / "table3.csv"), str(tmp_path / "table3.md"),
-                         str(tmp_path / "fig12.png"), str(tmp_path / "fig13.png"))
+    table = write_table3(
+        [str(d / "summary.json") for d in dirs],
+        [str(d / "peaks.vtu") for d in dirs],
+        str(inputs / "bone_axes.json"),
+        cfg,
+        str(tmp_path / "table3.csv"),
+        str(tmp_path / "table3.md"),
+        str(tmp_path / "fig12.png"),
+        str(tmp_path / "fig13.png"),
+    )
     csv = pd.read_csv(tmp_path / "table3.csv")
     assert list(csv["phi_arm_deg"]) == [0.0, 30.0]
-    assert list(csv.columns[:6]) == ["phi_arm_deg", "peak_grf_N", "max_von_mises_MPa", "t_max_von_mises_s",
-                                     "max_equiv_strain", "t_max_equiv_strain_s"]
+    assert list(csv.columns[:6]) == [
+        "phi_arm_deg",
+        "peak_grf_N",
+        "max_von_mises_MPa",
+        "t_max_von_mises_s",
+        "max_equiv_strain",
+        "t_max_equiv_strain_s",
+    ]
     assert np.allclose(csv["force_factor_of_risk"], csv["peak_grf_N"] / 2400.0)
     for _, row in csv.iterrows():
         # strain factor of risk ≥ 1 exactly when more than 2 % of the volume exceeds the yield strain

@@ -21,18 +21,32 @@ ROBUST = {"statistic": "worst_volume", "volume_mm3": 1.0}
 
 def peaks(size_mm: float) -> tuple[float, float, float]:
     """Robust σ_vM (MPa), robust ε_eq and raw σ_vM of a 30° GRF of 2400 N."""
-    points, tets, axes = geometry.curved_tube(outer_radius_mm=8.0, inner_radius_mm=4.0, length_mm=120.0,
-                                              bow_mm=5.0, size_mm=size_mm)
+    points, tets, axes = geometry.curved_tube(
+        outer_radius_mm=8.0, inner_radius_mm=4.0, length_mm=120.0, bow_mm=5.0, size_mm=size_mm
+    )
     n = len(tets)
     E_MPa = geometry.axial_modulus_MPa(points, tets, 120.0)
-    model = build_model(points, tets, E_MPa, np.full(n, 0.3), np.full(n, 1500.0), axes, element_order=10,
-                        fixed_length_mm=8.0, load_length_mm=4.0, phi_arm_deg=30.0)
+    model = build_model(
+        points,
+        tets,
+        E_MPa,
+        np.full(n, 0.3),
+        np.full(n, 1500.0),
+        axes,
+        element_order=10,
+        fixed_length_mm=8.0,
+        load_length_mm=4.0,
+        phi_arm_deg=30.0,
+    )
     u = dynamics.static_unit_displacement(model) * 2400.0
     eq = equivalent_strain((model.strain_op @ u).reshape(-1, 6), model.nu)
     vm = eq * model.E_MPa
     eligible = model.robust_elements(end_margin_mm=5.0)
-    return (statistics.robust_max(vm, model.volumes_mm3, eligible, ROBUST),
-            statistics.robust_max(eq, model.volumes_mm3, eligible, ROBUST), float(vm.max()))
+    return (
+        statistics.robust_max(vm, model.volumes_mm3, eligible, ROBUST),
+        statistics.robust_max(eq, model.volumes_mm3, eligible, ROBUST),
+        float(vm.max()),
+    )
 
 
 @pytest.fixture(scope="module")

@@ -13,12 +13,23 @@ RAYLEIGH_ALPHA_PER_S, RAYLEIGH_BETA_S = 20.0, 1e-5
 
 @pytest.fixture(scope="module")
 def tube():
-    points, tets, axes = geometry.curved_tube(outer_radius_mm=8.0, inner_radius_mm=4.0, length_mm=120.0,
-                                              bow_mm=5.0, size_mm=4.0)
+    points, tets, axes = geometry.curved_tube(
+        outer_radius_mm=8.0, inner_radius_mm=4.0, length_mm=120.0, bow_mm=5.0, size_mm=4.0
+    )
     rng = np.random.default_rng(3)
     n = len(tets)
-    return build_model(points, tets, rng.uniform(600.0, 12000.0, n), np.full(n, 0.3), rng.uniform(1000.0, 1900.0, n),
-                       axes, element_order=10, fixed_length_mm=8.0, load_length_mm=4.0, phi_arm_deg=30.0)
+    return build_model(
+        points,
+        tets,
+        rng.uniform(600.0, 12000.0, n),
+        np.full(n, 0.3),
+        rng.uniform(1000.0, 1900.0, n),
+        axes,
+        element_order=10,
+        fixed_length_mm=8.0,
+        load_length_mm=4.0,
+        phi_arm_deg=30.0,
+    )
 
 
 def pulse(first_period_s: float):
@@ -42,7 +53,9 @@ def test_modal_fast_path_matches_direct_newmark_within_half_a_percent_at_the_pea
     strain_direct = direct.element_strains(tube.strain_op)
     strain_modal = modal.element_strains(tube.strain_op)
     peak_step = int(np.argmax(np.abs(strain_direct).max(axis=(0, 2))))
-    assert np.abs(strain_modal[:, peak_step]).max() == pytest.approx(np.abs(strain_direct[:, peak_step]).max(), rel=0.005)
+    assert np.abs(strain_modal[:, peak_step]).max() == pytest.approx(
+        np.abs(strain_direct[:, peak_step]).max(), rel=0.005
+    )
     # the pulse really is dynamic, so agreement is not just two quasi-static answers
     static_mm = np.abs(tube.nodal(dynamics.static_unit_displacement(tube) * force_N.max())).max()
     assert abs(u_direct / static_mm - 1.0) > 0.05
@@ -65,12 +78,24 @@ def test_first_bending_frequency_of_a_cantilevered_cylinder_matches_euler_bernou
     radius_mm, length_mm, E_MPa, rho_kg_m3 = 5.0, 150.0, 10_000.0, 1800.0
     points, tets, axes = geometry.cylinder(radius_mm, length_mm, 2.5)
     n = len(tets)
-    model = build_model(points, tets, np.full(n, E_MPa), np.full(n, 0.3), np.full(n, rho_kg_m3), axes,
-                        element_order=10, fixed_length_mm=1e-6, load_length_mm=1e-6, phi_arm_deg=0.0)
+    model = build_model(
+        points,
+        tets,
+        np.full(n, E_MPa),
+        np.full(n, 0.3),
+        np.full(n, rho_kg_m3),
+        axes,
+        element_order=10,
+        fixed_length_mm=1e-6,
+        load_length_mm=1e-6,
+        phi_arm_deg=0.0,
+    )
     frequencies_Hz, _ = dynamics.natural_modes(model, 2)
     area_mm2 = model.volumes_mm3.sum() / length_mm
     inertia_mm4 = area_mm2**2 / (4.0 * np.pi)  # the polygonal section's I, from its area
     beta_l = 1.8751040687
-    expected_Hz = beta_l**2 / (2.0 * np.pi * length_mm**2) * np.sqrt(E_MPa * inertia_mm4 / (rho_kg_m3 * 1e-12 * area_mm2))
+    expected_Hz = (
+        beta_l**2 / (2.0 * np.pi * length_mm**2) * np.sqrt(E_MPa * inertia_mm4 / (rho_kg_m3 * 1e-12 * area_mm2))
+    )
     assert frequencies_Hz[0] == pytest.approx(expected_Hz, rel=0.02)
     assert frequencies_Hz[1] == pytest.approx(frequencies_Hz[0], rel=0.01)  # the two bending planes

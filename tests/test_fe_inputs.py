@@ -17,8 +17,17 @@ def grf_table(contact_row: int = 5, n: int = 200, dt_s: float = 1e-3) -> pd.Data
     hand_y_m = np.maximum(0.0, (contact_row - np.arange(n)) * 0.01)
     after = np.clip((t_s - t_s[contact_row]) / 0.1, 0.0, 1.0)
     force = 2400.0 * np.sin(np.pi * after) ** 2
-    return pd.DataFrame({"t_s": t_s, "theta1_deg": 0.0, "theta2_deg": 0.0, "hand_y_m": hand_y_m,
-                         "hand_vy_m_s": 0.0, "grf_total_N": 2 * force, "grf_per_hand_N": force})
+    return pd.DataFrame(
+        {
+            "t_s": t_s,
+            "theta1_deg": 0.0,
+            "theta2_deg": 0.0,
+            "hand_y_m": hand_y_m,
+            "hand_vy_m_s": 0.0,
+            "grf_total_N": 2 * force,
+            "grf_per_hand_N": force,
+        }
+    )
 
 
 def test_grf_time_is_measured_from_the_first_contact_row(tmp_path):
@@ -34,12 +43,15 @@ def test_grf_time_is_measured_from_the_first_contact_row(tmp_path):
     assert np.allclose(np.diff(history.t_s), 1e-3)
 
 
-@pytest.mark.parametrize("damage, message", [
-    (lambda t: t.assign(t_s=t.t_s.where(t.index != 50, t.t_s[49])), "t_s is not strictly increasing"),
-    (lambda t: t.assign(grf_per_hand_N=t.grf_per_hand_N.where(t.index != 60, np.nan)), "NaN"),
-    (lambda t: t.assign(hand_y_m=1.0), "no contact row"),
-    (lambda t: t.drop(columns="grf_per_hand_N"), "column 'grf_per_hand_N' missing"),
-])
+@pytest.mark.parametrize(
+    "damage, message",
+    [
+        (lambda t: t.assign(t_s=t.t_s.where(t.index != 50, t.t_s[49])), "t_s is not strictly increasing"),
+        (lambda t: t.assign(grf_per_hand_N=t.grf_per_hand_N.where(t.index != 60, np.nan)), "NaN"),
+        (lambda t: t.assign(hand_y_m=1.0), "no contact row"),
+        (lambda t: t.drop(columns="grf_per_hand_N"), "column 'grf_per_hand_N' missing"),
+    ],
+)
 def test_bad_grf_files_name_the_file_and_the_problem(tmp_path, damage, message):
     path = tmp_path / "grf.csv"
     damage(grf_table()).to_csv(path, index=False)

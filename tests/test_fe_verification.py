@@ -25,8 +25,9 @@ def uniform(points, tets, axes, **kwargs):
 @pytest.mark.parametrize("order", [4, 10])
 def test_patch_test_reproduces_a_linear_field_to_round_off(order):
     points, tets, axes = geometry.box((1.0, 1.0, 1.0), 0.4)
-    mesh_model = uniform(points, tets, axes, element_order=order, fixed_length_mm=0.1, load_length_mm=0.1,
-                         phi_arm_deg=0.0)
+    mesh_model = uniform(
+        points, tets, axes, element_order=order, fixed_length_mm=0.1, load_length_mm=0.1, phi_arm_deg=0.0
+    )
     basis = mesh_model.basis
     gradient = np.array([[1.0, 2.0, -0.5], [0.3, -1.0, 0.7], [0.2, 0.4, 1.5]]) * 1e-3
     offset_mm = np.array([0.1, -0.2, 0.05])
@@ -61,14 +62,17 @@ def cantilever_tip_mm(order: int) -> tuple[float, float]:
     """Tip deflection of a 10 × 10 × 100 mm cantilever under 100 N, and Timoshenko's value."""
     side_mm, length_mm, force_N = 10.0, 100.0, 100.0
     points, tets, axes = geometry.box((side_mm, side_mm, length_mm), 2.5)
-    model = uniform(points, tets, axes, element_order=order, fixed_length_mm=1e-6, load_length_mm=1e-6,
-                    phi_arm_deg=90.0)
+    model = uniform(
+        points, tets, axes, element_order=order, fixed_length_mm=1e-6, load_length_mm=1e-6, phi_arm_deg=90.0
+    )
     u = model.nodal(dynamics.static_unit_displacement(model) * force_N)
     tip = model.node_coords_mm[:, 2] > length_mm - 1e-6
     inertia_mm4 = side_mm**4 / 12.0
     shear_MPa = E_MPA / (2.0 * (1.0 + NU))
     kappa = 10.0 * (1.0 + NU) / (12.0 + 11.0 * NU)
-    timoshenko = force_N * length_mm**3 / (3.0 * E_MPA * inertia_mm4) + force_N * length_mm / (kappa * shear_MPa * side_mm**2)
+    timoshenko = force_N * length_mm**3 / (3.0 * E_MPA * inertia_mm4) + force_N * length_mm / (
+        kappa * shear_MPa * side_mm**2
+    )
     return float(-u[tip, 0].mean()), timoshenko
 
 

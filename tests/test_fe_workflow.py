@@ -21,17 +21,27 @@ ONLY_FE = ("--allowed-rules", "fe_case", "fe_table3")
 
 @pytest.fixture(scope="module")
 def workdir(tmp_path_factory):
-    work = make_workdir(tmp_path_factory.mktemp("fe_wf"), overrides={"fe": {"phi_arm_deg": [0, 30], "dt_s": 0.002}},
-                        replace={"datasets": {"phantom": {"phantom": {"seed": 0}}}})
-    points, tets, axes = geometry.curved_tube(outer_radius_mm=10.0, inner_radius_mm=5.0, length_mm=200.0,
-                                              bow_mm=8.0, size_mm=6.0)
+    work = make_workdir(
+        tmp_path_factory.mktemp("fe_wf"),
+        overrides={"fe": {"phi_arm_deg": [0, 30], "dt_s": 0.002}},
+        replace={"datasets": {"phantom": {"phantom": {"seed": 0}}}},
+    )
+    points, tets, axes = geometry.curved_tube(
+        outer_radius_mm=10.0, inner_radius_mm=5.0, length_mm=200.0, bow_mm=8.0, size_mm=6.0
+    )
     n = len(tets)
     mesh_dir = work / "results/phantom/mesh"
     mesh_dir.mkdir(parents=True)
-    cell_data = {"E_MPa": np.full(n, 8000.0), "nu": np.full(n, 0.3), "density_kg_m3": np.full(n, 1500.0),
-                 "hu": np.zeros(n)}
-    meshio.write(mesh_dir / "radius.vtu", meshio.Mesh(points, [("tetra", tets)],
-                                                      cell_data={k: [v] for k, v in cell_data.items()}))
+    cell_data = {
+        "E_MPa": np.full(n, 8000.0),
+        "nu": np.full(n, 0.3),
+        "density_kg_m3": np.full(n, 1500.0),
+        "hu": np.zeros(n),
+    }
+    meshio.write(
+        mesh_dir / "radius.vtu",
+        meshio.Mesh(points, [("tetra", tets)], cell_data={k: [v] for k, v in cell_data.items()}),
+    )
     (mesh_dir / "bone_axes.json").write_text(json.dumps(axes))
     for scenario in ("v1.5_phi15", "v1.5_phi0", "v1.5_phi30"):
         grf_dir = work / "results/fall" / scenario

@@ -6,7 +6,8 @@ import meshio
 import numpy as np
 import pytest
 
-from pipeline.materials import (
+from pipeline.ct.volume_io import write_volume
+from pipeline.mesh.materials import (
     LAW_PRESETS,
     bin_materials,
     density_kg_m3,
@@ -17,10 +18,8 @@ from pipeline.materials import (
     resolve_law,
     run_materials,
 )
-from pipeline.tetmesh import tet_volumes_mm3, write_tet_meshes
-from pipeline.volume_io import write_volume
-
-from conftest_mesh import mesh_config, phantom, phantom_mesh, phantom_segmentation, phantom_surface  # noqa: F401
+from pipeline.mesh.tetmesh import write_tet_meshes
+from pipeline.tetra import tet_volumes_mm3
 
 AFFINE = np.array([[0.8, 0, 0, -20.0], [0, 0.9, 0, -15.0], [0, 0, 1.5, 40.0], [0, 0, 0, 1]])
 
@@ -34,8 +33,10 @@ def _small_mesh(n=300, seed=1):
     """Random well-shaped tetrahedra well inside the grid below."""
     rng = np.random.default_rng(seed)
     centres = rng.uniform([-5, -3, 55], [5, 6, 75], (n, 1, 3))
-    corners = centres + 1.5 * np.array([[1, 1, 1], [1, -1, -1], [-1, 1, -1], [-1, -1, 1]]) @ np.linalg.qr(
-        rng.normal(size=(3, 3)))[0]
+    corners = (
+        centres
+        + 1.5 * np.array([[1, 1, 1], [1, -1, -1], [-1, 1, -1], [-1, -1, 1]]) @ np.linalg.qr(rng.normal(size=(3, 3)))[0]
+    )
     nodes = corners.reshape(-1, 3)
     tets = np.arange(4 * n).reshape(n, 4)
     flip = tet_volumes_mm3(nodes, tets) < 0
@@ -62,8 +63,19 @@ def test_presets_at_their_reference_densities(settings):
     keller = resolve_law({**settings, "law": "keller1994"})
     assert modulus_MPa(1000.0, morgan) == pytest.approx(8920.0)  # ρ_app = 1 g/cm³
     assert modulus_MPa(1000.0 / 0.6, keller) == pytest.approx(10500.0)  # ρ_ash = 1 g/cm³
-    custom = dict(zip(("density_slope_kg_m3", "density_intercept_kg_m3", "modulus_coefficient_MPa", "modulus_exponent",
-                       "modulus_density_unit_kg_m3", "modulus_density_factor"), LAW_PRESETS["rho1995"]))
+    custom = dict(
+        zip(
+            (
+                "density_slope_kg_m3",
+                "density_intercept_kg_m3",
+                "modulus_coefficient_MPa",
+                "modulus_exponent",
+                "modulus_density_unit_kg_m3",
+                "modulus_density_factor",
+            ),
+            LAW_PRESETS["rho1995"],
+        )
+    )
     assert resolve_law({**settings, "law": "custom", "custom_law": custom}) == resolve_law(settings)
 
 
@@ -99,7 +111,12 @@ def test_modes_obey_jensen_for_the_convex_law(settings):
     assert np.mean(by_e["E_MPa"] / by_hu["E_MPa"]) > 1.001  # strictly larger where HU varies in the element
     assert np.allclose(by_e["hu"], by_hu["hu"]) and np.allclose(by_e["density_kg_m3"], by_hu["density_kg_m3"])
     # A concave law (exponent < 1) reverses the inequality.
-    concave = {**settings, "law": "custom", "E_min_MPa": 1e-9, "custom_law": {**resolve_law(settings), "modulus_exponent": 0.5}}
+    concave = {
+        **settings,
+        "law": "custom",
+        "E_min_MPa": 1e-9,
+        "custom_law": {**resolve_law(settings), "modulus_exponent": 0.5},
+    }
     c_hu = element_materials(volume, AFFINE, nodes, tets, {**concave, "mode": "integrate_hu"})
     c_e = element_materials(volume, AFFINE, nodes, tets, {**concave, "mode": "integrate_e"})
     assert np.all(c_e["E_MPa"] <= c_hu["E_MPa"] * (1 + 1e-12))
@@ -113,7 +130,9 @@ def test_clamps_and_binning(settings):
     grid = _grid_mm((50, 40, 40))
     nodes, tets = _small_mesh()
     volume = np.where(grid[..., 0] > 0, 2500.0, -500.0)
-    out = element_materials(volume, AFFINE, nodes, tets, {**settings, "E_min_MPa": 200.0, "E_max_MPa": 9000.0, "n_bins": 4})
+    out = element_materials(
+        volume, AFFINE, nodes, tets, {**settings, "E_min_MPa": 200.0, "E_max_MPa": 9000.0, "n_bins": 4}
+    )
     assert out["E_MPa"].min() >= 200.0 and out["E_MPa"].max() <= 9000.0
     assert len(np.unique(out["E_MPa"])) <= 4 and out["material_id"].max() <= 4
 
@@ -131,12 +150,18 @@ def test_phantom_moduli_span_the_papers_range(phantom, phantom_mesh, settings):
 def test_stage_writes_vtu_inp_and_figure(tmp_path, phantom, phantom_mesh, settings):
     write_volume(tmp_path / "ct.nrrd", phantom.hu, phantom.affine)
     write_tet_meshes(phantom_mesh, tmp_path / "g4.vtu", tmp_path / "g10.vtu")
-    axes = {"centroid_mm": [0, 0, 0], "long_axis": [0, 0, 1], "second_axis": [1, 0, 0], "third_axis": [0, 1, 0],
-            "proximal_point_mm": [0, 0, -700]}
+    axes = {
+        "centroid_mm": [0, 0, 0],
+        "long_axis": [0, 0, 1],
+        "second_axis": [1, 0, 0],
+        "third_axis": [0, 1, 0],
+        "proximal_point_mm": [0, 0, -700],
+    }
     (tmp_path / "axes.json").write_text(json.dumps(axes))
     out = {name: tmp_path / name for name in ("radius.vtu", "radius_tet10.vtu", "radius.inp", "m.json", "f.png")}
-    summary = run_materials(tmp_path / "g4.vtu", tmp_path / "g10.vtu", tmp_path / "ct.nrrd", tmp_path / "axes.json",
-                            settings, *out.values())
+    summary = run_materials(
+        tmp_path / "g4.vtu", tmp_path / "g10.vtu", tmp_path / "ct.nrrd", tmp_path / "axes.json", settings, *out.values()
+    )
     for name in ("radius.vtu", "radius_tet10.vtu"):
         mesh = meshio.read(out[name])
         assert {"hu", "density_kg_m3", "E_MPa", "nu"} <= set(mesh.cell_data)

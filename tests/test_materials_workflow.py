@@ -8,7 +8,6 @@ import meshio
 import numpy as np
 import pytest
 import yaml
-
 from test_deid import files_containing, identifying_values
 from workflow_utils import make_workdir, run_snakemake
 
@@ -16,8 +15,15 @@ pytestmark = pytest.mark.e2e
 
 SMALL = {"surface": {"target_triangles": 1500}, "mesh": {"target_elements": 4000}}
 MESH = "results/phantom/mesh"
-TARGETS = [f"{MESH}/radius.vtu", f"{MESH}/radius_tet10.vtu", f"{MESH}/radius.inp", f"{MESH}/bone_axes.json",
-           f"{MESH}/figures/materials.png", f"{MESH}/mesh_quality.json", "results/phantom/segmentation/report.json"]
+TARGETS = [
+    f"{MESH}/radius.vtu",
+    f"{MESH}/radius_tet10.vtu",
+    f"{MESH}/radius.inp",
+    f"{MESH}/bone_axes.json",
+    f"{MESH}/figures/materials.png",
+    f"{MESH}/mesh_quality.json",
+    "results/phantom/segmentation/report.json",
+]
 
 
 @pytest.fixture(scope="module")

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 from scipy import ndimage
 
-from pipeline.phantom import LABEL_CARPAL, LABEL_RADIUS, LABEL_ULNA, forearm_phantom
+from pipeline.ct.phantom import LABEL_CARPAL, LABEL_RADIUS, LABEL_ULNA, forearm_phantom
 
 PIXEL, SLICE = 0.977, 1.5
 
@@ -74,7 +74,7 @@ def test_radius_length_bow_and_cross_sections(clean):
 def test_cortex_marrow_and_trabecular_bone(clean):
     k_mid = radius_slice(clean, 120)
     ci, cj = (int(round(c)) for c in ndimage.center_of_mass(clean.labels[:, :, k_mid] == LABEL_RADIUS))
-    line = clean.hu[:ci + 1, cj, k_mid][::-1]  # centre → lateral surface
+    line = clean.hu[: ci + 1, cj, k_mid][::-1]  # centre → lateral surface
     assert 0 <= line[0] <= 50  # marrow canal
     cortex_peak = line.max()
     assert 1200 <= cortex_peak <= 1800
@@ -82,7 +82,7 @@ def test_cortex_marrow_and_trabecular_bone(clean):
 
     k_distal = radius_slice(clean, 225)
     ci, cj = (int(round(c)) for c in ndimage.center_of_mass(clean.labels[:, :, k_distal] == LABEL_RADIUS))
-    line = clean.hu[:ci + 1, cj, k_distal][::-1]
+    line = clean.hu[: ci + 1, cj, k_distal][::-1]
     assert 150 <= line[0] <= 450  # trabecular metaphysis
     # a 1 mm cortex on 0.977 mm pixels never fills a pixel, so its peak is below the material's HU
     assert 700 <= line.max() <= 1800
@@ -107,7 +107,7 @@ def test_ulna_and_carpals_touch_the_radius_through_sub_voxel_joints(clean, reali
         # the joint space is visible as a dip below cortex but stays above a bone threshold
         j = int(round(ndimage.center_of_mass(radius)[1]))
         i_edge = np.flatnonzero(radius[:, j]).max()
-        dip = clean.hu[i_edge - 1:i_edge + 3, j, k].min()
+        dip = clean.hu[i_edge - 1 : i_edge + 3, j, k].min()
         assert 300 < dip < 1100
     # carpals lie against the distal surface: within one 1.5 mm slice of the radius labels
     near_radius = ndimage.binary_dilation(clean.labels == LABEL_RADIUS, iterations=2)
@@ -137,8 +137,9 @@ def test_blur_and_noise(clean, realistic):
         return (rise * (x - mean) ** 2).sum() / rise.sum()
 
     centre = clean.hu.shape[1] // 2
-    added = np.mean([lsf_variance_mm2(blurred.hu, j) - lsf_variance_mm2(clean.hu, j)
-                     for j in range(centre - 6, centre + 7)])
+    added = np.mean(
+        [lsf_variance_mm2(blurred.hu, j) - lsf_variance_mm2(clean.hu, j) for j in range(centre - 6, centre + 7)]
+    )
     fwhm_mm = 2.0 * np.sqrt(2.0 * np.log(2.0) * added)
     assert 0.6 <= fwhm_mm <= 1.4  # ≈ 1 mm (a Gaussian of σ < 1 pixel is only approximately sampled)
 

@@ -5,18 +5,16 @@ import logging
 
 import numpy as np
 import pytest
+from mesh_helpers import segment
 
-from pipeline.segmentation import (
+from pipeline.ct.volume_io import mm_to_voxel, write_volume
+from pipeline.mesh.segmentation import (
     SegmentationError,
     dice,
-    mm_to_voxel,
     roi_box_mask,
     run_segmentation,
     with_dataset_overrides,
 )
-from pipeline.volume_io import write_volume
-
-from conftest_mesh import mesh_config, phantom, phantom_reversed, phantom_segmentation, segment  # noqa: F401
 
 
 def _voxel_centre_mm(p, mask):
@@ -69,8 +67,9 @@ def test_full_field_of_view_gives_the_same_mask(phantom, phantom_segmentation, m
     pad = ((60, 40), (30, 70), (5, 3))
     affine = phantom.affine.copy()
     affine[:3, 3] -= affine[:3, :3] @ [60, 30, 5]
-    wide = type(phantom)(hu=np.pad(phantom.hu, pad, constant_values=-1000.0), labels=np.pad(phantom.labels, pad),
-                         affine=affine)
+    wide = type(phantom)(
+        hu=np.pad(phantom.hu, pad, constant_values=-1000.0), labels=np.pad(phantom.labels, pad), affine=affine
+    )
     seg = segment(wide, mesh_config)
     assert np.array_equal(seg.mask[60:-40, 30:-70, 5:-3], phantom_segmentation.mask)
     assert seg.mask.sum() == phantom_segmentation.mask.sum()
@@ -80,7 +79,7 @@ def test_bone_cut_by_the_volume_edge_warns(phantom, mesh_config, caplog):
     radius_k = np.argwhere(phantom.labels == 1)[:, 2]
     k_cut = int(np.percentile(radius_k, 80))
     cut = type(phantom)(hu=phantom.hu[:, :, :k_cut], labels=phantom.labels[:, :, :k_cut], affine=phantom.affine)
-    with caplog.at_level(logging.WARNING, logger="pipeline.segmentation"):
+    with caplog.at_level(logging.WARNING, logger="pipeline.mesh.segmentation"):
         seg = segment(cut, mesh_config)
     assert seg.touches_edge
     assert "touches the edge" in caplog.text
@@ -97,7 +96,9 @@ def test_roi_box_in_patient_mm():
 
 def test_roi_excluding_the_radius_finds_no_long_bone_there(phantom, mesh_config):
     ulna_box = np.argwhere(phantom.labels == 2)
-    lo_mm, hi_mm = (np.array(b) @ phantom.affine[:3, :3].T + phantom.affine[:3, 3] for b in (ulna_box.min(0), ulna_box.max(0)))
+    lo_mm, hi_mm = (
+        np.array(b) @ phantom.affine[:3, :3].T + phantom.affine[:3, 3] for b in (ulna_box.min(0), ulna_box.max(0))
+    )
     roi = np.sort(np.stack([lo_mm, hi_mm], axis=1), axis=1).tolist()
     seg = segment(phantom, mesh_config, roi_mm=roi)
     assert dice(seg.mask, phantom.labels == 2) > 0.8  # inside the ulna's box, the ulna is the largest long bone
@@ -105,7 +106,9 @@ def test_roi_excluding_the_radius_finds_no_long_bone_there(phantom, mesh_config)
 
 def test_dataset_overrides_replace_only_their_keys(mesh_config):
     block = mesh_config["segmentation"]
-    merged = with_dataset_overrides(block, {"threshold_hu": 300, "seed_mm": None, "dicom_dir": "x", "distal_end": "last_slice"})
+    merged = with_dataset_overrides(
+        block, {"threshold_hu": 300, "seed_mm": None, "dicom_dir": "x", "distal_end": "last_slice"}
+    )
     assert merged["threshold_hu"] == 300 and merged["distal_end"] == "last_slice"
     assert merged["seed_mm"] is None and "dicom_dir" not in merged
     assert block["threshold_hu"] == 600
@@ -118,8 +121,13 @@ def test_stage_writes_mask_and_report_and_nothing_on_error(tmp_path, phantom, me
     with pytest.raises(SegmentationError):
         run_segmentation(tmp_path / "ct.nrrd", tmp_path / "bad" / "m.nrrd", tmp_path / "bad" / "r.json", bad)
     assert not (tmp_path / "bad").exists() or not any((tmp_path / "bad").iterdir())
-    report = run_segmentation(tmp_path / "ct.nrrd", tmp_path / "m.nrrd", tmp_path / "r.json",
-                              mesh_config["segmentation"], tmp_path / "truth.nrrd")
+    report = run_segmentation(
+        tmp_path / "ct.nrrd",
+        tmp_path / "m.nrrd",
+        tmp_path / "r.json",
+        mesh_config["segmentation"],
+        tmp_path / "truth.nrrd",
+    )
     on_disk = json.loads((tmp_path / "r.json").read_text())
     assert on_disk == json.loads(json.dumps(report))
     assert on_disk["dice"] >= 0.95 and abs(on_disk["volume_error"]) <= 0.03

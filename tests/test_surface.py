@@ -2,12 +2,11 @@
 
 import numpy as np
 import pytest
+from mesh_helpers import sphere_mask
 
-from pipeline.surface import bone_surface, marching_cubes_mm, run_surface, signed_volume_mm3, surface_quality
-from pipeline.tetmesh import read_surface
-from pipeline.volume_io import write_volume
-
-from conftest_mesh import mesh_config, phantom, phantom_segmentation, phantom_surface, sphere_mask  # noqa: F401
+from pipeline.ct.volume_io import write_volume
+from pipeline.mesh.surface import bone_surface, marching_cubes_mm, run_surface, signed_volume_mm3, surface_quality
+from pipeline.mesh.tetmesh import read_surface
 
 
 def _outward_fraction(verts, faces, centre):

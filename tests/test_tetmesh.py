@@ -5,9 +5,10 @@ import json
 import meshio
 import numpy as np
 import pytest
+from mesh_helpers import sphere_mask
 
-from pipeline.surface import bone_surface, signed_volume_mm3
-from pipeline.tetmesh import (
+from pipeline.mesh.surface import bone_surface, signed_volume_mm3
+from pipeline.mesh.tetmesh import (
     VTK_TET10_EDGES,
     dihedral_angles_deg,
     quality_report,
@@ -17,8 +18,6 @@ from pipeline.tetmesh import (
     tetrahedralize,
     write_tet_meshes,
 )
-
-from conftest_mesh import mesh_config, phantom, phantom_mesh, phantom_segmentation, phantom_surface, sphere_mask  # noqa: F401
 
 REGULAR = np.array([[1, 1, 1], [1, -1, -1], [-1, 1, -1], [-1, -1, 1]], float)
 CORNER = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], float)

@@ -17,7 +17,6 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
-
 from test_deid import files_containing, identifying_values
 from workflow_utils import make_workdir, run_snakemake
 
@@ -55,8 +54,12 @@ def interrupted_run(tmp_path_factory):
     work = make_workdir(tmp_path_factory.mktemp("interrupted"), REDUCED)
     exe = Path(sys.executable).with_name("snakemake")
     proc = subprocess.Popen(
-        [str(exe), "--cores", "2"], cwd=work, start_new_session=True,
-        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env={**os.environ, "PYTHONHASHSEED": "0"},
+        [str(exe), "--cores", "2"],
+        cwd=work,
+        start_new_session=True,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        env={**os.environ, "PYTHONHASHSEED": "0"},
     )
     deadline = time.monotonic() + 600
     fe_logs = work / "logs" / "phantom"
@@ -119,8 +122,9 @@ def test_two_runs_give_byte_identical_tables(clean_run, interrupted_run):
 
 
 def test_two_datasets_run_as_independent_chains(tmp_path):
-    work = make_workdir(tmp_path, REDUCED, replace={"datasets": {"left": {"phantom": {"seed": 1}},
-                                                                 "right": {"phantom": {"seed": 2}}}})
+    work = make_workdir(
+        tmp_path, REDUCED, replace={"datasets": {"left": {"phantom": {"seed": 1}}, "right": {"phantom": {"seed": 2}}}}
+    )
     proc = run_snakemake(work, "--dry-run", "--quiet", "rules")
     counts = {}
     for line in (proc.stdout + proc.stderr).splitlines():  # job stats go to stderr

@@ -1,5 +1,5 @@
 $schema: "https://json-schema.org/draft/2020-12/schema"
-description: "DICOM ingest options (pipeline.dicom_io.ingest_ct), shared by every dataset."
+description: "DICOM ingest options (pipeline.ct.dicom_io.ingest_ct), shared by every dataset."
 type: object
 additionalProperties: false
 properties:

@@ -21,7 +21,7 @@ additionalProperties:
   properties:
     phantom:
       description: >
-        Generate the forearm phantom (pipeline.phantom) as this dataset's DICOM series. Required
+        Generate the forearm phantom (pipeline.ct.phantom) as this dataset's DICOM series. Required
         for a phantom dataset (no default: its presence is what makes the dataset a phantom).
       type: object
       additionalProperties: false

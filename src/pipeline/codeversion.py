@@ -1,40 +1,90 @@
-"""Fingerprints of library source, used as Snakemake params.
+"""Fingerprints of the library code a workflow script runs, used as Snakemake params.
 
-Snakemake re-runs a rule when its params change but does not look inside
-imported modules, so each rule passes ``code_version("pipeline.fall", ...)``
-as a param: editing any of those modules changes the string and re-runs
-exactly the rules that import them.
+Snakemake re-runs a rule when its params change but does not look inside imported modules, so each
+rule passes ``script_code_version(<its script>)`` as a param. The modules are found from the import
+graph — every ``pipeline`` module the script imports, transitively, with the packages that contain
+them (their ``__init__`` runs on import) — so editing any module a script reaches re-runs exactly the
+rules whose scripts reach it, and no hand-written list can fall behind the imports.
 """
 
 from __future__ import annotations
 
+import ast
 import hashlib
 import importlib.util
+import os
 from pathlib import Path
 
-
-def _module_files(name: str) -> list[Path]:
-    spec = importlib.util.find_spec(name)
-    if spec is None or spec.origin is None:
-        raise ModuleNotFoundError(f"code_version: no module named {name!r}")
-    origin = Path(spec.origin)
-    if spec.submodule_search_locations:  # a package: hash every module in it
-        return sorted(origin.parent.rglob("*.py"))
-    return [origin]
+PACKAGE = "pipeline"
 
 
-def code_version(*modules: str) -> str:
-    """Return a short SHA-256 of the source of the given modules.
+def _module_file(name: str) -> Path | None:
+    """Source file of a ``pipeline`` module or package, or None if ``name`` is not a module."""
+    try:
+        spec = importlib.util.find_spec(name)
+    except (ImportError, ValueError):
+        return None
+    if spec is None or spec.origin is None or not spec.origin.endswith(".py"):
+        return None
+    return Path(spec.origin)
+
+
+def _imports(source: str, module: str | None) -> set[str]:
+    """Dotted names of the ``pipeline`` modules an AST imports (``from m import x`` tries ``m.x``)."""
+    found: set[str] = set()
+    for node in ast.walk(ast.parse(source)):
+        if isinstance(node, ast.Import):
+            found.update(alias.name for alias in node.names)
+        elif isinstance(node, ast.ImportFrom):
+            base = node.module or ""
+            if node.level and module:
+                parent = module.split(".")[: -node.level]
+                base = ".".join([*parent, *([base] if base else [])])
+            found.add(base)
+            found.update(f"{base}.{alias.name}" for alias in node.names)
+    return {name for name in found if name == PACKAGE or name.startswith(PACKAGE + ".")}
+
+
+def imported_modules(script: str | os.PathLike) -> list[str]:
+    """Every ``pipeline`` module a script reaches through imports, sorted.
 
     Parameters
     ----------
-    *modules : str
-        Dotted module or package names, e.g. ``"pipeline.fall"``.
+    script : path
+        A Python file (a workflow script or a library module).
 
     Returns
     -------
-    str
-        16 hex digits; changes whenever any of the source files changes.
+    list of str
+        Dotted module names, including the packages on the way (``pipeline``, ``pipeline.fe`` …).
+
+    Examples
+    --------
+    >>> import pipeline.codeversion as cv
+    >>> "pipeline.codeversion" in imported_modules(cv.__file__)
+    False
+    >>> imported_modules(cv.__file__)
+    []
+    """
+    pending = sorted(_imports(Path(script).read_text(), None))
+    seen: set[str] = set()
+    while pending:
+        name = pending.pop()
+        if name in seen:
+            continue
+        path = _module_file(name)
+        if path is None:  # ``from pipeline.x import some_function``: not a module
+            continue
+        seen.add(name)
+        parts = name.split(".")
+        pending += [".".join(parts[:i]) for i in range(1, len(parts))]
+        own = name if path.name != "__init__.py" else f"{name}.__init__"
+        pending += sorted(_imports(path.read_text(), own) - seen)
+    return sorted(seen)
+
+
+def code_version(*modules: str) -> str:
+    """Short SHA-256 of the source of the given modules (each package counted by its ``__init__``).
 
     Examples
     --------
@@ -43,7 +93,19 @@ def code_version(*modules: str) -> str:
     """
     digest = hashlib.sha256()
     for name in sorted(set(modules)):
-        for path in _module_files(name):
-            digest.update(path.name.encode())
-            digest.update(path.read_bytes())
+        path = _module_file(name)
+        if path is None:
+            raise ModuleNotFoundError(f"code_version: no module named {name!r}")
+        digest.update(name.encode())
+        digest.update(path.read_bytes())
+    return digest.hexdigest()[:16]
+
+
+def script_code_version(script: str | os.PathLike) -> str:
+    """Fingerprint of a workflow script and every ``pipeline`` module it reaches.
+
+    The script itself is included, since Snakemake does not re-run a rule when only its script changed.
+    """
+    digest = hashlib.sha256(Path(script).read_bytes())
+    digest.update(code_version(*imported_modules(script)).encode())
     return digest.hexdigest()[:16]

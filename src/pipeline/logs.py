@@ -65,5 +65,10 @@ class Progress:
         if done >= self.total or now - self.last >= self.every_s:
             self.last = now
             self.log.info(
-                "%s: %d/%d (%.0f %%), %.1f s elapsed", self.label, done, self.total, 100.0 * done / max(self.total, 1), now - self.start
+                "%s: %d/%d (%.0f %%), %.1f s elapsed",
+                self.label,
+                done,
+                self.total,
+                100.0 * done / max(self.total, 1),
+                now - self.start,
             )

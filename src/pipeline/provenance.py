@@ -5,16 +5,30 @@ from __future__ import annotations
 import hashlib
 import json
 import subprocess
-from datetime import datetime, timezone
+from datetime import UTC, datetime
 from importlib import metadata
 from pathlib import Path
 
-from pipeline.atomic import write_text
+from pipeline.io import write_json
 
 #: Distributions whose versions decide the numbers in ``results/``.
 TRACKED_PACKAGES = (
-    "radius-fall-fe", "numpy", "scipy", "sympy", "pandas", "matplotlib", "pydicom", "pylibjpeg",
-    "scikit-image", "meshio", "scikit-fem", "gmsh", "pynrrd", "snakemake", "jsonschema", "scikit-sparse",
+    "radius-fall-fe",
+    "numpy",
+    "scipy",
+    "sympy",
+    "pandas",
+    "matplotlib",
+    "pydicom",
+    "pylibjpeg",
+    "scikit-image",
+    "meshio",
+    "scikit-fem",
+    "gmsh",
+    "pynrrd",
+    "snakemake",
+    "jsonschema",
+    "scikit-sparse",
 )
 
 
@@ -37,8 +51,10 @@ def package_versions(names=TRACKED_PACKAGES) -> dict[str, str]:
 
 def git_commit(repo_dir: str | Path) -> str:
     """The checked-out commit of ``repo_dir`` (``+dirty`` if it has uncommitted changes)."""
+
     def git(*args):
         return subprocess.run(["git", *args], cwd=repo_dir, capture_output=True, text=True, check=True).stdout
+
     try:
         commit = git("rev-parse", "HEAD").strip()
         dirty = bool(git("status", "--porcelain", "--untracked-files=no").strip())
@@ -68,11 +84,11 @@ def write_provenance(output: str | Path, config: dict, ct_metadata_files: dict[s
         meta = json.loads(Path(path).read_text())
         datasets[name] = {"pixel_sha256": meta["pixel_sha256"]}
     record = {
-        "created_utc": datetime.now(timezone.utc).isoformat(timespec="seconds"),
+        "created_utc": datetime.now(UTC).isoformat(timespec="seconds"),
         "git_commit": git_commit(repo_dir),
         "config_sha256": config_checksum(config),
         "packages": package_versions(),
         "datasets": datasets,
     }
-    write_text(output, json.dumps(record, indent=2) + "\n")
+    write_json(output, record)
     return record

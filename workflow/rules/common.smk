@@ -3,9 +3,16 @@ import json
 import re
 import sys
 
-from pipeline.fall_scenarios import FIGURE_FILES, scenario_names
-from pipeline.codeversion import code_version
-from pipeline.segmentation import with_dataset_overrides
+from pipeline.fall.scenarios import FIGURE_FILES, scenario_names
+from pipeline.fe.cases import fe_case_scenarios
+from pipeline.codeversion import script_code_version
+from pipeline.mesh.segmentation import with_dataset_overrides
+
+
+def script_code(name):
+    """Fingerprint of workflow/scripts/<name> and every pipeline module it imports (a rule param)."""
+    return script_code_version(f"{workflow.basedir}/workflow/scripts/{name}")
+
 
 # Script paths are written literally ("../scripts/x.py", relative to the .smk):
 # a helper named `script` would shadow Snakemake's own and break every rule.
@@ -18,7 +25,6 @@ try:
 except ValueError as err:
     sys.exit(f"config/config.yaml: {err}")
 
-FALL_FIGURE_FILES = [f"results/fall/figures/{name}" for name in FIGURE_FILES.values()]
 # Each rule is keyed on the config values it reads, so e.g. changing the fracture
 # threshold redraws the summary and figures without re-simulating.
 FALL_SIMULATION_KEYS = sorted(set(config["fall"]) - {"fracture_threshold_per_hand_N"})
@@ -40,58 +46,32 @@ def grf_csv(scenario):
     return f"results/fall/{scenario}/grf.csv"
 
 
-def fall_targets():
-    return [
-        *[grf_csv(name) for name in FALL_SCENARIOS],
-        "results/fall/summary.csv",
-        "results/fall/table2.csv",
-        *FALL_FIGURE_FILES,
-    ]
-
-
 # ---- CT ingest (ct.smk) ----
 
 DATASETS = sorted(config["datasets"])
 PHANTOM_DATASETS = [name for name in DATASETS if "phantom" in config["datasets"][name]]
-CT_CODE = ("pipeline.dicom_io", "pipeline.volume_io", "pipeline.atomic")
 
 
 def _dataset_pattern(names):
     return "|".join(re.escape(name) for name in names) or "(?!)"
 
 
-def dicom_dir(dataset):
+def dicom_dir(wildcards):
     """DICOM folder of a dataset: the generated phantom series or the configured dicom_dir."""
-    entry = config["datasets"][dataset]
+    entry = config["datasets"][wildcards.dataset]
     if "phantom" in entry:
-        return f"resources/phantom/{dataset}/dicom"
+        return rules.ct_phantom.output.dicom.format(dataset=wildcards.dataset)
     return entry["dicom_dir"]
 
 
-def ct_volume(dataset):
-    """Ingested HU volume (NRRD, voxel -> LPS mm affine) of a dataset."""
-    return f"results/{dataset}/ct/volume.nrrd"
-
-
-def ct_metadata(dataset):
-    """De-identified geometry/acquisition metadata (JSON) of a dataset."""
-    return f"results/{dataset}/ct/metadata.json"
-
-
-def truth_labels(dataset):
-    """Ground-truth radius labels on the ingested grid (phantom datasets), else None."""
-    if dataset in PHANTOM_DATASETS:
-        return f"resources/phantom/{dataset}/radius_truth.nrrd"
-    return None
-
-
-def ct_targets():
-    return [path for name in DATASETS for path in (ct_volume(name), ct_metadata(name))]
+def truth_labels(wildcards):
+    """Ground-truth radius labels on the ingested grid (phantom datasets), else nothing."""
+    if wildcards.dataset in PHANTOM_DATASETS:
+        return rules.ct_phantom.output.truth.format(dataset=wildcards.dataset)
+    return []
 
 
 # ---- Segmentation, surface, mesh, materials (mesh.smk) ----
-
-MESH_IO_CODE = ("pipeline.volume_io", "pipeline.atomic")
 
 
 def segmentation_settings(dataset):
@@ -99,78 +79,46 @@ def segmentation_settings(dataset):
     return with_dataset_overrides(config["segmentation"], config["datasets"][dataset])
 
 
-def mesh_vtu(dataset):
-    """4-node tetrahedral mesh with cell data hu, density_kg_m3, E_MPa, nu (points in patient mm)."""
-    return f"results/{dataset}/mesh/radius.vtu"
+# ---- FE (fe.smk) ----
+
+FE_CASES = fe_case_scenarios(config["fe"])
 
 
-def mesh_tet10_vtu(dataset):
-    """The same mesh with 10-node tetrahedra (same element order and cell data)."""
-    return f"results/{dataset}/mesh/radius_tet10.vtu"
+def fe_case_mem_mb():
+    """Memory request of one FE case: peak RSS ≈ 0.95 GB at 15k, 4.3 GB at 57k 10-node tets (bench_fe.py)."""
+    elements = config["mesh"]["target_elements"]
+    if elements is None:  # "what the surface gives": no estimate before meshing
+        return 8000
+    return int(1000 + 0.08 * elements)
 
 
-def bone_axes_json(dataset):
-    """Long axis, ends and length of the radius (docs/architecture.md contract)."""
-    return f"results/{dataset}/mesh/bone_axes.json"
+# ---- Targets of `rule all` (called after every stage file is included) ----
+
+
+def fall_targets():
+    return [
+        *rules.fall_simulate.output,
+        *rules.fall_summary.output,
+        *rules.fall_table2.output,
+        *rules.fall_figures.output,
+    ]
+
+
+def ct_targets():
+    return expand(rules.ct_ingest.output, dataset=DATASETS)
 
 
 def mesh_targets():
     return [
-        path
-        for name in DATASETS
-        for path in (
-            mesh_vtu(name),
-            mesh_tet10_vtu(name),
-            bone_axes_json(name),
-            f"results/{name}/mesh/radius.inp",
-            f"results/{name}/mesh/mesh_quality.json",
-            f"results/{name}/mesh/materials.json",
-            f"results/{name}/mesh/figures/materials.png",
-            f"results/{name}/segmentation/report.json",
-        )
+        *expand(rules.mesh_segment.output.report, dataset=DATASETS),
+        *expand(rules.mesh_volume.output.quality, dataset=DATASETS),
+        *expand(rules.mesh_volume.output.axes, dataset=DATASETS),
+        *expand(rules.mesh_materials.output, dataset=DATASETS),
     ]
-
-
-# ---- FE (fe.smk) ----
-
-FE_CODE = ("pipeline.fe", "pipeline.atomic")
-FE_CASE_CODE = (*FE_CODE, "pipeline.calculix_inp")
-
-
-def fe_case_scenarios():
-    """Case name -> (fall scenario whose GRF loads it, φ_arm in degrees)."""
-    fe = config["fe"]
-    cases = {}
-    for phi in fe["phi_arm_deg"]:
-        if fe["protocol"] == "paper":
-            cases[f"phi{phi:g}"] = (fe["paper_scenario"], phi)
-        else:
-            scenario = f"v{fe['scenario_v0_m_s']:g}_phi{phi:g}"
-            cases[scenario] = (scenario, phi)
-    return cases
-
-
-FE_CASES = fe_case_scenarios()
-
-
-def fe_case_dir(dataset, case):
-    return f"results/{dataset}/fe/{case}"
-
-
-def table3_csv(dataset):
-    """Table 3 of a dataset (one row per φ_arm)."""
-    return f"results/{dataset}/tables/table3.csv"
 
 
 def fe_targets():
     return [
-        path
-        for dataset in DATASETS
-        for path in (
-            table3_csv(dataset),
-            f"results/{dataset}/tables/table3.md",
-            f"results/{dataset}/fe/figures/fig12_von_mises.png",
-            f"results/{dataset}/fe/figures/fig13_equiv_strain.png",
-            *[f"{fe_case_dir(dataset, case)}/series.pvd" for case in FE_CASES],
-        )
+        *expand(rules.fe_table3.output, dataset=DATASETS),
+        *expand(rules.fe_case.output.series, dataset=DATASETS, case=list(FE_CASES)),
     ]

@@ -23,14 +23,14 @@ rule ct_phantom:
         phantom=lambda w: json.dumps(
             config["datasets"][w.dataset]["phantom"], sort_keys=True
         ),
-        code=code_version("pipeline.phantom", *CT_CODE),
+        code=script_code("ct_phantom.py"),
     script:
         "../scripts/ct_phantom.py"
 
 
 rule ct_ingest:
     input:
-        dicom=lambda w: dicom_dir(w.dataset),
+        dicom=dicom_dir,
     output:
         volume="results/{dataset}/ct/volume.nrrd",
         metadata="results/{dataset}/ct/metadata.json",
@@ -50,6 +50,6 @@ rule ct_ingest:
     params:
         series_uid=lambda w: config["datasets"][w.dataset].get("series_uid") or "",
         ct=json.dumps(config["ct"], sort_keys=True),
-        code=code_version(*CT_CODE),
+        code=script_code("ct_ingest.py"),
     script:
         "../scripts/ct_ingest.py"

@@ -4,11 +4,6 @@
 # Path helpers and settings of this stage are in common.smk.
 
 
-rule fall_all:
-    input:
-        fall_targets(),
-
-
 rule fall_simulate:
     output:
         grf=[grf_csv(name) for name in FALL_SCENARIOS],
@@ -26,19 +21,14 @@ rule fall_simulate:
     params:
         fall=fall_config_json(FALL_SIMULATION_KEYS),
         scenarios=FALL_SCENARIOS,
-        code=code_version(
-            "pipeline.fall_model",
-            "pipeline.fall_scenarios",
-            "pipeline.fall_simulation",
-            "pipeline.atomic",
-        ),
+        code=script_code("fall_simulate.py"),
     script:
         "../scripts/fall_simulate.py"
 
 
 rule fall_summary:
     input:
-        peaks="results/fall/peaks.csv",
+        peaks=rules.fall_simulate.output.peaks,
     output:
         report(
             "results/fall/summary.csv",
@@ -57,9 +47,7 @@ rule fall_summary:
         runtime=5,
     params:
         threshold_N=config["fall"]["fracture_threshold_per_hand_N"],
-        code=code_version(
-            "pipeline.fall_simulation", "pipeline.fall_scenarios", "pipeline.atomic"
-        ),
+        code=script_code("fall_summary.py"),
     script:
         "../scripts/fall_summary.py"
 
@@ -86,20 +74,15 @@ rule fall_table2:
             FALL_TABLE2_KEYS,
             grid={"phi_arm_deg": config["fall"]["grid"]["phi_arm_deg"]},
         ),
-        code=code_version(
-            "pipeline.fall_model",
-            "pipeline.fall_scenarios",
-            "pipeline.fall_simulation",
-            "pipeline.atomic",
-        ),
+        code=script_code("fall_table2.py"),
     script:
         "../scripts/fall_table2.py"
 
 
 rule fall_figures:
     input:
-        summary="results/fall/summary.csv",
-        grf=[grf_csv(name) for name in FALL_SCENARIOS],
+        summary=rules.fall_summary.output[0],
+        grf=rules.fall_simulate.output.grf,
     output:
         [
             report(
@@ -123,8 +106,11 @@ rule fall_figures:
         scenarios=FALL_SCENARIOS,
         subject=json.dumps(config["fall"]["subject"], sort_keys=True),
         threshold_N=config["fall"]["fracture_threshold_per_hand_N"],
-        code=code_version(
-            "pipeline.fall_figures", "pipeline.fall_scenarios", "pipeline.atomic"
-        ),
+        code=script_code("fall_figures.py"),
     script:
         "../scripts/fall_figures.py"
+
+
+rule fall_all:
+    input:
+        fall_targets(),

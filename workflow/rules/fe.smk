@@ -5,8 +5,8 @@
 
 rule fe_case:
     input:
-        mesh=lambda w: mesh_vtu(w.dataset),
-        axes=lambda w: bone_axes_json(w.dataset),
+        mesh=rules.mesh_materials.output.vtu,
+        axes=rules.mesh_volume.output.axes,
         grf=lambda w: grf_csv(FE_CASES[w.case][0]),
     output:
         summary="results/{dataset}/fe/{case}/summary.json",
@@ -28,26 +28,25 @@ rule fe_case:
     # single-threaded by design (pipeline.fe pins BLAS to one thread): cases run side by side
     threads: 1
     resources:
-        # measured peak RSS ≈ 0.95 GB at 15k and 4.3 GB at 57k 10-node tets (benchmarks/bench_fe.py)
-        mem_mb=lambda w: int(1000 + 0.08 * config["mesh"]["target_elements"]),
+        mem_mb=lambda w: fe_case_mem_mb(),
         runtime=30,
     params:
         settings=json.dumps(config["fe"], sort_keys=True),
         phi_arm_deg=lambda w: FE_CASES[w.case][1],
-        code=code_version(*FE_CASE_CODE),
+        code=script_code("fe_case.py"),
     script:
         "../scripts/fe_case.py"
 
 
 rule fe_table3:
     input:
-        summaries=lambda w: [
-            f"{fe_case_dir(w.dataset, case)}/summary.json" for case in FE_CASES
-        ],
-        peaks=lambda w: [
-            f"{fe_case_dir(w.dataset, case)}/peaks.vtu" for case in FE_CASES
-        ],
-        axes=lambda w: bone_axes_json(w.dataset),
+        summaries=lambda w: expand(
+            rules.fe_case.output.summary, dataset=w.dataset, case=list(FE_CASES)
+        ),
+        peaks=lambda w: expand(
+            rules.fe_case.output.peaks, dataset=w.dataset, case=list(FE_CASES)
+        ),
+        axes=rules.mesh_volume.output.axes,
     output:
         csv=report(
             "results/{dataset}/tables/table3.csv",
@@ -82,6 +81,6 @@ rule fe_table3:
         runtime=10,
     params:
         settings=json.dumps(config["fe"], sort_keys=True),
-        code=code_version(*FE_CODE),
+        code=script_code("fe_table3.py"),
     script:
         "../scripts/fe_table3.py"

@@ -5,8 +5,8 @@
 
 rule mesh_segment:
     input:
-        volume=lambda w: ct_volume(w.dataset),
-        truth=lambda w: truth_labels(w.dataset) or [],
+        volume=rules.ct_ingest.output.volume,
+        truth=truth_labels,
     output:
         mask="results/{dataset}/segmentation/radius_mask.nrrd",
         report=report(
@@ -29,14 +29,14 @@ rule mesh_segment:
         runtime=10,
     params:
         settings=lambda w: json.dumps(segmentation_settings(w.dataset), sort_keys=True),
-        code=code_version("pipeline.segmentation", *MESH_IO_CODE),
+        code=script_code("mesh_segment.py"),
     script:
         "../scripts/mesh_segment.py"
 
 
 rule mesh_surface:
     input:
-        mask="results/{dataset}/segmentation/radius_mask.nrrd",
+        mask=rules.mesh_segment.output.mask,
     output:
         stl="results/{dataset}/mesh/radius_surface.stl",
         report="results/{dataset}/mesh/surface_report.json",
@@ -54,16 +54,16 @@ rule mesh_surface:
         runtime=10,
     params:
         settings=json.dumps(config["surface"], sort_keys=True),
-        code=code_version("pipeline.surface", "pipeline.segmentation", *MESH_IO_CODE),
+        code=script_code("mesh_surface.py"),
     script:
         "../scripts/mesh_surface.py"
 
 
 rule mesh_volume:
     input:
-        surface="results/{dataset}/mesh/radius_surface.stl",
-        volume=lambda w: ct_volume(w.dataset),
-        segmentation="results/{dataset}/segmentation/report.json",
+        surface=rules.mesh_surface.output.stl,
+        volume=rules.ct_ingest.output.volume,
+        segmentation=rules.mesh_segment.output.report,
     output:
         tet4="results/{dataset}/mesh/geometry_tet4.vtu",
         tet10="results/{dataset}/mesh/geometry_tet10.vtu",
@@ -89,17 +89,17 @@ rule mesh_volume:
     params:
         settings=json.dumps(config["mesh"], sort_keys=True),
         distal_end=lambda w: segmentation_settings(w.dataset)["distal_end"],
-        code=code_version("pipeline.tetmesh", "pipeline.bone_axes", *MESH_IO_CODE),
+        code=script_code("mesh_volume.py"),
     script:
         "../scripts/mesh_volume.py"
 
 
 rule mesh_materials:
     input:
-        tet4="results/{dataset}/mesh/geometry_tet4.vtu",
-        tet10="results/{dataset}/mesh/geometry_tet10.vtu",
-        volume=lambda w: ct_volume(w.dataset),
-        axes="results/{dataset}/mesh/bone_axes.json",
+        tet4=rules.mesh_volume.output.tet4,
+        tet10=rules.mesh_volume.output.tet10,
+        volume=rules.ct_ingest.output.volume,
+        axes=rules.mesh_volume.output.axes,
     output:
         vtu="results/{dataset}/mesh/radius.vtu",
         vtu10="results/{dataset}/mesh/radius_tet10.vtu",
@@ -125,13 +125,6 @@ rule mesh_materials:
         runtime=10,
     params:
         settings=json.dumps(config["materials"], sort_keys=True),
-        code=code_version(
-            "pipeline.materials",
-            "pipeline.segmentation",
-            "pipeline.tetmesh",
-            "pipeline.bone_axes",
-            "pipeline.calculix_inp",
-            *MESH_IO_CODE,
-        ),
+        code=script_code("mesh_materials.py"),
     script:
         "../scripts/mesh_materials.py"

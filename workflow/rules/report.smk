@@ -3,9 +3,7 @@
 
 rule provenance:
     input:
-        ct_metadata=expand(
-            "results/{dataset}/ct/metadata.json", dataset=sorted(config["datasets"])
-        ),
+        ct_metadata=expand(rules.ct_ingest.output.metadata, dataset=DATASETS),
         tables=lambda wildcards: fall_targets() + mesh_targets() + fe_targets(),
     output:
         "results/provenance.json",
@@ -21,8 +19,8 @@ rule provenance:
         runtime=5,
     params:
         config_json=json.dumps(config, sort_keys=True, default=str),
-        datasets=sorted(config["datasets"]),
-        code=code_version("pipeline.provenance"),
+        datasets=DATASETS,
+        code=script_code("provenance.py"),
         repo_dir=workflow.basedir,
     script:
         "../scripts/provenance.py"

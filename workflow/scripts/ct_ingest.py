@@ -1,6 +1,6 @@
 import json
 
-from pipeline.dicom_io import ingest_ct
+from pipeline.ct.dicom_io import ingest_ct
 from pipeline.logs import run_logged
 
 run_logged(

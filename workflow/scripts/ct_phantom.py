@@ -1,7 +1,7 @@
 import json
 
+from pipeline.ct.phantom import write_phantom_dataset
 from pipeline.logs import run_logged
-from pipeline.phantom import write_phantom_dataset
 
 run_logged(
     snakemake,

@@ -1,7 +1,7 @@
 import json
 from pathlib import Path
 
-from pipeline.fall_figures import make_figures
+from pipeline.fall.figures import make_figures
 from pipeline.logs import run_logged
 
 run_logged(

@@ -1,6 +1,6 @@
 import json
 
-from pipeline.fall_simulation import simulate_scenarios
+from pipeline.fall.simulation import simulate_scenarios
 from pipeline.logs import run_logged
 
 run_logged(

@@ -1,4 +1,4 @@
-from pipeline.fall_simulation import write_summary
+from pipeline.fall.simulation import write_summary
 from pipeline.logs import run_logged
 
 run_logged(

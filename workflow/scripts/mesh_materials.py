@@ -1,7 +1,7 @@
 import json
 
 from pipeline.logs import run_logged
-from pipeline.materials import run_materials
+from pipeline.mesh.materials import run_materials
 
 run_logged(
     snakemake,

@@ -1,7 +1,7 @@
 import json
 
 from pipeline.logs import run_logged
-from pipeline.segmentation import run_segmentation
+from pipeline.mesh.segmentation import run_segmentation
 
 run_logged(
     snakemake,

@@ -1,7 +1,7 @@
 import json
 
 from pipeline.logs import run_logged
-from pipeline.surface import run_surface
+from pipeline.mesh.surface import run_surface
 
 run_logged(
     snakemake,

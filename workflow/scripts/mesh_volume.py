@@ -1,7 +1,7 @@
 import json
 
 from pipeline.logs import run_logged
-from pipeline.tetmesh import run_volume_mesh
+from pipeline.mesh.tetmesh import run_volume_mesh
 
 run_logged(
     snakemake,

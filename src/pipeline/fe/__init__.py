@@ -11,10 +11,12 @@ One concept per module:
 - :mod:`~pipeline.fe.dynamics` – natural frequencies, direct and modal Newmark integration;
 - :mod:`~pipeline.fe.strain_stress` – von Mises, equivalent strain, principal strains;
 - :mod:`~pipeline.fe.statistics` – robust maxima, sites and regions along the bone, volume fractions;
+- :mod:`~pipeline.fe.cases` – the (case → fall scenario, φ_arm) list a configuration asks for;
 - :mod:`~pipeline.fe.case` – one FE case (static + transient) from files to files;
 - :mod:`~pipeline.fe.table3` – Table 3 and the fracture assessment;
-- :mod:`~pipeline.fe.export` – ParaView series, time-history CSV, Fig 12/13-like figures;
-- :mod:`~pipeline.fe.geometry` – gmsh reference geometries for verification and benchmarks.
+- :mod:`~pipeline.fe.export` – ParaView series, ``ccx`` decks of the model, Fig 12/13-like figures;
+- :mod:`~pipeline.fe.geometry` – gmsh reference geometries for the verification tests and benchmarks
+  (no rule uses it).
 
 Units throughout: mm, N, MPa, tonne, s (density in tonne/mm³ = kg/m³ × 1e-12).
 """

@@ -14,10 +14,11 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from pipeline.calculix_inp import write_fe_model_inp
-from pipeline.fe import dynamics, export, loads, model as fe_model, statistics
+from pipeline.fe import dynamics, export, loads, statistics
+from pipeline.fe import model as fe_model
 from pipeline.fe.solver import one_blas_thread
 from pipeline.fe.strain_stress import equivalent_strain, principal_strains
+from pipeline.io import write_csv, write_json
 
 log = logging.getLogger(__name__)
 
@@ -39,10 +40,14 @@ def element_fields(strain: np.ndarray, model: fe_model.FEModel) -> dict:
     }
 
 
-def _peak(values: np.ndarray, t_s: np.ndarray, model: fe_model.FEModel, eligible: np.ndarray, robust: dict, regions: dict):
+def _peak(
+    values: np.ndarray, t_s: np.ndarray, model: fe_model.FEModel, eligible: np.ndarray, robust: dict, regions: dict
+):
     """Raw and robust peaks of an (n_elements, n_times) field with time and site."""
     element, step = np.unravel_index(int(np.argmax(values)), values.shape)
-    robust_t = np.array([statistics.robust_max(values[:, k], model.volumes_mm3, eligible, robust) for k in range(values.shape[1])])
+    robust_t = np.array(
+        [statistics.robust_max(values[:, k], model.volumes_mm3, eligible, robust) for k in range(values.shape[1])]
+    )
     robust_step = int(np.argmax(robust_t))
     masked = np.where(eligible, values[:, robust_step], -np.inf)
     robust_element = int(np.argmax(masked))
@@ -60,7 +65,9 @@ def _peak(values: np.ndarray, t_s: np.ndarray, model: fe_model.FEModel, eligible
     return out, robust_t
 
 
-def evaluate(model: fe_model.FEModel, u_unit_mm: np.ndarray, response: dynamics.Response, load: loads.LoadHistory, settings: dict):
+def evaluate(
+    model: fe_model.FEModel, u_unit_mm: np.ndarray, response: dynamics.Response, load: loads.LoadHistory, settings: dict
+):
     """Histories, peaks and the static comparison of a solved case.
 
     Parameters
@@ -206,12 +213,27 @@ def run_case(
     )
     log.info(
         "model assembled in %.1f s: %d elements, %d DOFs, %d steps of %g s",
-        time.perf_counter() - started, model.E_MPa.size, model.basis.N, history_in.t_s.size - 1, history_in.dt_s,
+        time.perf_counter() - started,
+        model.E_MPa.size,
+        model.basis.N,
+        history_in.t_s.size - 1,
+        history_in.dt_s,
     )
     u_unit, response, frequencies_Hz = dynamics.solve(model, history_in.t_s, history_in.force_N, settings)
-    log.info("solved (%s, %d modes: first %.1f Hz) at %.1f s", settings["method"], frequencies_Hz.size, frequencies_Hz[0], time.perf_counter() - started)
+    log.info(
+        "solved (%s, %d modes: first %.1f Hz) at %.1f s",
+        settings["method"],
+        frequencies_Hz.size,
+        frequencies_Hz[0],
+        time.perf_counter() - started,
+    )
     summary, history, strains = evaluate(model, u_unit, response, history_in, settings)
-    log.info("stresses and strains of %d elements x %d steps evaluated at %.1f s", model.E_MPa.size, history_in.t_s.size, time.perf_counter() - started)
+    log.info(
+        "stresses and strains of %d elements x %d steps evaluated at %.1f s",
+        model.E_MPa.size,
+        history_in.t_s.size,
+        time.perf_counter() - started,
+    )
     summary.update(
         phi_arm_deg=float(phi_arm_deg),
         natural_frequencies_Hz=[float(f) for f in frequencies_Hz],
@@ -220,7 +242,13 @@ def run_case(
     )
     points, tets = model.basis.mesh.p.T, model.basis.mesh.t.T
     static_u = summary["peak_grf_N"] * u_unit
-    export.write_vtu(static_vtu, points, tets, _vertex_fields(model, static_u), element_fields((model.strain_op @ static_u).reshape(-1, 6), model))
+    export.write_vtu(
+        static_vtu,
+        points,
+        tets,
+        _vertex_fields(model, static_u),
+        element_fields((model.strain_op @ static_u).reshape(-1, 6), model),
+    )
     vm_step, eq_step = summary["von_mises"]["robust_step"], summary["equiv_strain"]["robust_step"]
     at_vm, at_eq = element_fields(strains[:, vm_step], model), element_fields(strains[:, eq_step], model)
     export.write_vtu(
@@ -241,13 +269,25 @@ def run_case(
     frames_path = Path(frames_dir)
     for k in range(0, response.t_s.size, settings["export_every_n_steps"]):
         name = f"step_{k:05d}.vtu"
-        export.write_vtu(frames_path / name, points, tets, _vertex_fields(model, response.displacement_mm(k)), element_fields(strains[:, k], model))
+        export.write_vtu(
+            frames_path / name,
+            points,
+            tets,
+            _vertex_fields(model, response.displacement_mm(k)),
+            element_fields(strains[:, k], model),
+        )
         frames.append((float(response.t_s[k]), f"{frames_path.name}/{name}"))
     export.write_pvd(series_pvd, frames)
     rayleigh = settings["rayleigh"]
-    write_fe_model_inp(model_inp, model, history_in, rayleigh_alpha_per_s=rayleigh["alpha_per_s"],
-                       rayleigh_beta_s=rayleigh["beta_s"], output_every=settings["export_every_n_steps"])
-    export.write_csv(history_csv, history)
-    export.write_json(summary_json, summary)
+    export.write_fe_model_inp(
+        model_inp,
+        model,
+        history_in,
+        rayleigh_alpha_per_s=rayleigh["alpha_per_s"],
+        rayleigh_beta_s=rayleigh["beta_s"],
+        output_every=settings["export_every_n_steps"],
+    )
+    write_csv(history_csv, history)
+    write_json(summary_json, summary)
     log.info("case phi %g done in %.1f s", phi_arm_deg, time.perf_counter() - started)
     return summary

@@ -14,8 +14,8 @@ Damping is Rayleigh, C = α M + β K.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable
 
 import numpy as np
 import scipy.sparse as sp
@@ -45,7 +45,9 @@ class Response:
         """Largest nodal displacement magnitude (mm) at each time, computed in blocks of steps to bound memory."""
         out = np.empty(self.coeffs.shape[1])
         for start in range(0, out.size, steps_per_block):
-            block = (self.vectors @ self.coeffs[:, start : start + steps_per_block]).reshape(-1, 3, out[start : start + steps_per_block].size)
+            block = (self.vectors @ self.coeffs[:, start : start + steps_per_block]).reshape(
+                -1, 3, out[start : start + steps_per_block].size
+            )
             out[start : start + steps_per_block] = np.sqrt((block**2).sum(axis=1)).max(axis=0)
         return out
 
@@ -134,7 +136,9 @@ def _effective_coefficients(dt_s: float, alpha_per_s: float, beta_s: float) -> t
     return 1.0 + c1 * beta_s, c0 + c1 * alpha_per_s
 
 
-def transient_direct(model: FEModel, t_s: np.ndarray, force_N: np.ndarray, alpha_per_s: float, beta_s: float) -> Response:
+def transient_direct(
+    model: FEModel, t_s: np.ndarray, force_N: np.ndarray, alpha_per_s: float, beta_s: float
+) -> Response:
     """Direct Newmark on all DOFs (the reference the modal method is tested against).
 
     Parameters
@@ -205,7 +209,9 @@ def transient_modal(
     return Response(t_s=np.asarray(t_s), vectors=np.column_stack([u_unit, modes]), coeffs=coeffs), frequencies_Hz
 
 
-def solve(model: FEModel, t_s: np.ndarray, force_N: np.ndarray, settings: dict) -> tuple[np.ndarray, Response, np.ndarray]:
+def solve(
+    model: FEModel, t_s: np.ndarray, force_N: np.ndarray, settings: dict
+) -> tuple[np.ndarray, Response, np.ndarray]:
     """Static unit response, transient response and natural frequencies of one case.
 
     Parameters

@@ -1,8 +1,8 @@
-"""Files for ParaView and for people: VTU/PVD series, CSV tables, Fig 12/13-like figures."""
+"""Files for ParaView, CalculiX and people: VTU/PVD series, ``ccx`` decks of the model, Fig 12/13-like figures."""
 
 from __future__ import annotations
 
-import json
+import os
 from pathlib import Path
 
 import matplotlib
@@ -11,10 +11,13 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import meshio  # noqa: E402
 import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
 from matplotlib.collections import PolyCollection  # noqa: E402
 
 from pipeline.atomic import atomic_path, write_text  # noqa: E402
+from pipeline.calculix.inp import Analysis, LoadCase, frequency_deck, write_model_inp  # noqa: E402
+from pipeline.fe.loads import LoadHistory  # noqa: E402
+from pipeline.fe.model import FEModel  # noqa: E402
+from pipeline.io import save_figure  # noqa: E402
 
 
 def write_vtu(path: str | Path, points_mm: np.ndarray, tets: np.ndarray, point_data: dict, cell_data: dict) -> None:
@@ -35,17 +38,6 @@ def write_pvd(path: str | Path, frames: list[tuple[float, str]]) -> None:
     lines += [f'    <DataSet timestep="{t:.9g}" part="0" file="{name}"/>' for t, name in frames]
     lines += ["  </Collection>", "</VTKFile>", ""]
     write_text(path, "\n".join(lines))
-
-
-def write_csv(path: str | Path, table: pd.DataFrame) -> None:
-    """Write a table as CSV with 9 significant digits (stable across runs)."""
-    with atomic_path(path) as tmp:
-        table.to_csv(tmp, index=False, float_format="%.9g")
-
-
-def write_json(path: str | Path, data: dict) -> None:
-    """Write a JSON document with sorted keys."""
-    write_text(path, json.dumps(data, indent=2, sort_keys=True) + "\n")
 
 
 def boundary_triangles(tets: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -107,6 +99,61 @@ def surface_figure(
         ax.set_title(f"{title}\n(distal end up)")
     mappable = matplotlib.cm.ScalarMappable(norm=norm, cmap=cmap)
     fig.colorbar(mappable, ax=fig.axes, shrink=0.7, label=colorbar_label)
-    with atomic_path(path) as tmp:
-        fig.savefig(tmp, dpi=110, metadata={"Software": None})
-    plt.close(fig)
+    save_figure(fig, path)
+
+
+def write_fe_model_inp(
+    path: str | os.PathLike,
+    model: FEModel,
+    history: LoadHistory,
+    *,
+    rayleigh_alpha_per_s: float = 0.0,
+    rayleigh_beta_s: float = 0.0,
+    output_every: int = 1,
+) -> None:
+    """Export our solver's model and load history as the ``ccx`` deck of :func:`model_deck`.
+
+    Parameters
+    ----------
+    model : pipeline.fe.model.FEModel
+        Assembled model: its nodes, C3D4/C3D10 cells, materials, fixed DOFs
+        (all three of each fixed node) and unit-GRF load vector are written.
+    history : pipeline.fe.loads.LoadHistory
+        The resampled GRF on the solver's time grid (so ccx sees the same
+        piecewise-linear load at the same instants) and its peak for the static step.
+    rayleigh_alpha_per_s, rayleigh_beta_s : float
+        Rayleigh coefficients of C = αM + βK, 1/s and s.
+    output_every : int
+        Print rate of the dynamic step, increments.
+    """
+    load = LoadCase(
+        fixed_nodes=np.unique(model.fixed // 3),
+        nodal_force_N=model.nodal(model.load_unit_N),
+        time_s=history.t_s,
+        grf_N=history.force_N,
+    )
+    analysis = Analysis(
+        dt_s=history.dt_s,
+        n_steps=len(history.t_s) - 1,
+        rayleigh_alpha_per_s=rayleigh_alpha_per_s,
+        rayleigh_beta_s=rayleigh_beta_s,
+        static_grf_N=history.peak_N,
+        output_every=output_every,
+    )
+    write_model_inp(path, model.node_coords_mm, model.cells, model.E_MPa, model.nu, model.density_t_mm3, load, analysis)
+
+
+def write_fe_frequency_inp(path: str | os.PathLike, model: FEModel, n_modes: int) -> None:
+    """Export our solver's model as the ``*FREQUENCY`` deck of :func:`frequency_deck`."""
+    write_text(
+        path,
+        frequency_deck(
+            model.node_coords_mm,
+            model.cells,
+            model.E_MPa,
+            model.nu,
+            model.density_t_mm3,
+            np.unique(model.fixed // 3),
+            n_modes,
+        ),
+    )

@@ -1,4 +1,4 @@
-"""Reference geometries meshed with gmsh, for verification and benchmarks.
+"""Reference geometries meshed with gmsh, for the verification tests and benchmarks only (no rule imports this).
 
 Each generator returns the arrays :func:`pipeline.fe.model.build_model`
 takes plus a bone frame in the ``bone_axes.json`` layout, so a test or a

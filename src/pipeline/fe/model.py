@@ -18,8 +18,7 @@ from skfem import Basis, MeshTet
 
 from pipeline.fe import boundary, elasticity
 from pipeline.fe.errors import FEInputError
-
-DENSITY_T_MM3_PER_KG_M3 = 1e-12
+from pipeline.units import DENSITY_T_MM3_PER_KG_M3
 
 
 @dataclass
@@ -164,7 +163,10 @@ def build_model(
         On non-positive E or density, an empty fixed region or no loaded face.
     """
     check_materials(E_MPa, nu, density_kg_m3, source)
-    mesh = MeshTet(np.ascontiguousarray(np.asarray(points_mm, dtype=float).T), np.ascontiguousarray(np.asarray(tets, dtype=np.int64).T))
+    mesh = MeshTet(
+        np.ascontiguousarray(np.asarray(points_mm, dtype=float).T),
+        np.ascontiguousarray(np.asarray(tets, dtype=np.int64).T),
+    )
     basis = elasticity.vector_basis(mesh, element_order)
     density_t_mm3 = np.asarray(density_kg_m3, dtype=float) * DENSITY_T_MM3_PER_KG_M3
     fixed = boundary.fixed_dofs(basis, axes, fixed_length_mm)

@@ -11,7 +11,7 @@ second analysis CHOLMOD's default ordering runs.
 from __future__ import annotations
 
 import contextlib
-from typing import Callable, Iterator
+from collections.abc import Callable, Iterator
 
 import numpy as np
 import scipy.sparse as sp

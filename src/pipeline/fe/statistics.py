@@ -39,7 +39,9 @@ def robust_max(values: np.ndarray, volumes_mm3: np.ndarray, eligible: np.ndarray
     """
     values, volumes = values[eligible], volumes_mm3[eligible]
     if values.size == 0:
-        raise ValueError("config key fe.robust.end_margin_mm: no element lies outside the fixed and loaded regions and their margins")
+        raise ValueError(
+            "config key fe.robust.end_margin_mm: no element lies outside the fixed and loaded regions and their margins"
+        )
     if statistic["statistic"] == "percentile":
         return weighted_quantile(values, volumes, statistic["percentile"] / 100.0)
     order = np.argsort(-values, kind="stable")
@@ -55,7 +57,8 @@ def site_from_distal_pct(axial_mm: np.ndarray, length_mm: float) -> np.ndarray:
 
 
 def region(site_pct: float, distal_pct: float, proximal_pct: float) -> str:
-    """``distal`` within ``distal_pct`` % of the distal end, ``proximal`` within ``proximal_pct`` % of the proximal end, else ``diaphysis``."""
+    """Region of a site: ``distal`` within ``distal_pct`` % of the distal end, ``proximal`` within
+    ``proximal_pct`` % of the proximal end, else ``diaphysis``."""
     if site_pct <= distal_pct:
         return "distal"
     if site_pct >= 100.0 - proximal_pct:

@@ -57,7 +57,5 @@ def equivalent_strain(strain: np.ndarray, effective_nu: np.ndarray) -> np.ndarra
 def principal_strains(strain: np.ndarray) -> np.ndarray:
     """Principal strains, ascending, shape (..., 3): index 0 minimum, 2 maximum."""
     xx, yy, zz, yz, xz, xy = np.moveaxis(strain, -1, 0)
-    tensor = np.stack(
-        [np.stack([xx, xy, xz], -1), np.stack([xy, yy, yz], -1), np.stack([xz, yz, zz], -1)], -2
-    )
+    tensor = np.stack([np.stack([xx, xy, xz], -1), np.stack([xy, yy, yz], -1), np.stack([xz, yz, zz], -1)], -2)
     return np.linalg.eigvalsh(tensor)

@@ -12,6 +12,7 @@ import pandas as pd
 from pipeline.atomic import write_text
 from pipeline.fe import export
 from pipeline.fe.model import read_axes
+from pipeline.io import write_csv
 
 #: Table 3 of Biesiacki et al. (2018): φ_arm → (σ_vM MPa, t s, strain, t s), Ansys transient.
 PAPER_TABLE3 = {
@@ -54,7 +55,9 @@ def table_row(summary: dict) -> dict:
 
 def table3(summaries: list[dict]) -> pd.DataFrame:
     """Table 3: one row per case, sorted by φ_arm."""
-    return pd.DataFrame([table_row(s) for s in summaries]).sort_values("phi_arm_deg", kind="stable").reset_index(drop=True)
+    return (
+        pd.DataFrame([table_row(s) for s in summaries]).sort_values("phi_arm_deg", kind="stable").reset_index(drop=True)
+    )
 
 
 def markdown(table: pd.DataFrame, settings: dict) -> str:
@@ -68,7 +71,8 @@ def markdown(table: pd.DataFrame, settings: dict) -> str:
             if settings["robust"]["statistic"] == "worst_volume"
             else f"volume-weighted {settings['robust']['percentile']:g}th percentile"
         )
-        + f" of the elements touching neither fixed nor loaded nodes nor lying within {settings['robust']['end_margin_mm']:g} mm"
+        + " of the elements touching neither fixed nor loaded nodes nor lying within"
+        + f" {settings['robust']['end_margin_mm']:g} mm"
         " of those regions. Site: distance from the distal end in % of bone length.",
         "",
         "| φ_arm (°) | peak GRF (N) | σ_vM raw (MPa) | t (s) | σ_vM robust (MPa) | t (s) | site (%) | region "
@@ -79,10 +83,11 @@ def markdown(table: pd.DataFrame, settings: dict) -> str:
         paper = PAPER_TABLE3.get(float(r["phi_arm_deg"]))
         paper_cells = " | ".join(f"{v:g}" for v in paper) if paper else "– | – | – | –"
         lines.append(
-            f"| {r['phi_arm_deg']:g} | {r['peak_grf_N']:.0f} | {r['max_von_mises_MPa']:.2f} | {r['t_max_von_mises_s']:.4f} "
-            f"| {r['robust_von_mises_MPa']:.2f} | {r['t_robust_von_mises_s']:.4f} | {r['robust_von_mises_site_pct']:.1f} "
-            f"| {r['robust_von_mises_region']} | {r['max_equiv_strain']:.4f} | {r['t_max_equiv_strain_s']:.4f} "
-            f"| {r['robust_equiv_strain']:.4f} | {r['t_robust_equiv_strain_s']:.4f} | {r['robust_equiv_strain_site_pct']:.1f} "
+            f"| {r['phi_arm_deg']:g} | {r['peak_grf_N']:.0f} | {r['max_von_mises_MPa']:.2f} "
+            f"| {r['t_max_von_mises_s']:.4f} | {r['robust_von_mises_MPa']:.2f} | {r['t_robust_von_mises_s']:.4f} "
+            f"| {r['robust_von_mises_site_pct']:.1f} | {r['robust_von_mises_region']} | {r['max_equiv_strain']:.4f} "
+            f"| {r['t_max_equiv_strain_s']:.4f} | {r['robust_equiv_strain']:.4f} | {r['t_robust_equiv_strain_s']:.4f} "
+            f"| {r['robust_equiv_strain_site_pct']:.1f} "
             f"| {r['robust_equiv_strain_region']} | {paper_cells} |"
         )
     fracture = settings["fracture"]
@@ -92,7 +97,8 @@ def markdown(table: pd.DataFrame, settings: dict) -> str:
         "",
         f"Force criterion: peak GRF against {fracture['force_threshold_N']:g} N. Strain criterion (Pistoia type): "
         f"fracture when more than {100 * fracture['critical_volume_fraction']:g} % of the bone volume exceeds an "
-        f"equivalent strain of {fracture['yield_strains'][0]:g}; factor of risk = applied load / load that meets the criterion.",
+        f"equivalent strain of {fracture['yield_strains'][0]:g}; "
+        "factor of risk = applied load / load that meets the criterion.",
         "",
         "| φ_arm (°) | force factor of risk | force criterion | strain factor of risk | strain criterion | "
         + " | ".join(f"volume > {y:g} (%)" for y in fracture["yield_strains"])
@@ -102,9 +108,12 @@ def markdown(table: pd.DataFrame, settings: dict) -> str:
     for _, r in table.iterrows():
         fractions = " | ".join(f"{100 * r[f'volume_fraction_above_{y:g}']:.2f}" for y in fracture["yield_strains"])
         lines.append(
-            f"| {r['phi_arm_deg']:g} | {r['force_factor_of_risk']:.3f} | {'fracture' if r['force_criterion_fracture'] else 'no fracture'} "
-            f"| {r['strain_factor_of_risk']:.3f} | {'fracture' if r['strain_criterion_fracture'] else 'no fracture'} | {fractions} "
-            f"| {'yes' if r['same_region'] else 'no'} ({r['robust_von_mises_region']} / {r['robust_equiv_strain_region']}) "
+            f"| {r['phi_arm_deg']:g} | {r['force_factor_of_risk']:.3f} "
+            f"| {'fracture' if r['force_criterion_fracture'] else 'no fracture'} "
+            f"| {r['strain_factor_of_risk']:.3f} | {'fracture' if r['strain_criterion_fracture'] else 'no fracture'} "
+            f"| {fractions} "
+            f"| {'yes' if r['same_region'] else 'no'} "
+            f"({r['robust_von_mises_region']} / {r['robust_equiv_strain_region']}) "
             f"| {r['dynamic_amplification']:.4f} | {r['first_frequency_Hz']:.1f} |"
         )
     return "\n".join(lines) + "\n"
@@ -133,7 +142,7 @@ def write_table3(
     """
     summaries = [json.loads(Path(p).read_text()) for p in summary_jsons]
     table = table3(summaries)
-    export.write_csv(table_csv, table)
+    write_csv(table_csv, table)
     write_text(table_md, markdown(table, settings))
     axes = read_axes(bone_axes_json)
     view = np.asarray(axes["third_axis" if settings["load_plane"] == "second_axis" else "second_axis"], dtype=float)
@@ -143,7 +152,11 @@ def write_table3(
         (fig_von_mises_png, "von_mises_MPa", "von Mises stress at its peak (MPa)"),
         (fig_strain_png, "equiv_strain", "equivalent strain at its peak (–)"),
     ):
-        panels = [(f"φ_arm = {summaries[i]['phi_arm_deg']:g}°", np.asarray(meshes[i].cell_data[field][0])) for i in order]
+        panels = [
+            (f"φ_arm = {summaries[i]['phi_arm_deg']:g}°", np.asarray(meshes[i].cell_data[field][0])) for i in order
+        ]
         first = meshes[order[0]]
-        export.surface_figure(path, first.points, first.cells[0].data, panels, view, np.asarray(axes["long_axis"]), label)
+        export.surface_figure(
+            path, first.points, first.cells[0].data, panels, view, np.asarray(axes["long_axis"]), label
+        )
     return table

@@ -17,15 +17,22 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from pipeline.atomic import atomic_path  # noqa: E402
-from pipeline.fall_scenarios import FIGURE_FILES, grid_scenario_name  # noqa: E402
+from pipeline.fall.scenarios import FIGURE_FILES, grid_scenario_name  # noqa: E402
+from pipeline.io import save_figure  # noqa: E402
 
 PAPER_V0_M_S = 1.5
 PAPER_PHI_ARM_DEG = 15.0
 #: Peak GRF per hand quoted in §5.2 of the paper, (v0 [m/s], φ_arm [°]) -> N, drawn for comparison.
 PAPER_PEAKS_PER_HAND_N = {
-    (1.5, 0.0): 2374.0, (1.5, 15.0): 2400.0, (1.5, 30.0): 2486.0, (0.5, 15.0): 2246.0, (2.0, 15.0): 2534.0,
-    (0.5, 0.0): 2217.0, (3.0, 0.0): 2898.0, (0.5, 30.0): 2335.0, (3.0, 30.0): 3000.0,
+    (1.5, 0.0): 2374.0,
+    (1.5, 15.0): 2400.0,
+    (1.5, 30.0): 2486.0,
+    (0.5, 15.0): 2246.0,
+    (2.0, 15.0): 2534.0,
+    (0.5, 0.0): 2217.0,
+    (3.0, 0.0): 2898.0,
+    (0.5, 30.0): 2335.0,
+    (3.0, 30.0): 3000.0,
 }
 
 
@@ -41,12 +48,6 @@ def nearest(values, target: float) -> float:
     return float(values[np.argmin(np.abs(values - target))])
 
 
-def _save(fig, path: Path) -> None:
-    with atomic_path(path) as tmp:
-        fig.savefig(tmp, dpi=120, metadata={"Software": None})
-    plt.close(fig)
-
-
 def _after_contact(grf: pd.DataFrame) -> pd.DataFrame:
     contact = int(np.argmax(grf["hand_y_m"].to_numpy() <= 0.0))
     out = grf.iloc[contact:].copy()
@@ -54,14 +55,22 @@ def _after_contact(grf: pd.DataFrame) -> pd.DataFrame:
     return out
 
 
-def _history_and_peaks(rows: pd.DataFrame, grf: dict[str, pd.DataFrame], label_column: str, symbol: str,
-                       unit: str, title: str, threshold_N: float):
+def _history_and_peaks(
+    rows: pd.DataFrame,
+    grf: dict[str, pd.DataFrame],
+    label_column: str,
+    symbol: str,
+    unit: str,
+    title: str,
+    threshold_N: float,
+):
     fig, (ax_history, ax_peaks) = plt.subplots(1, 2, figsize=(11, 4.2), gridspec_kw={"width_ratios": [2, 1]})
     colors = plt.cm.viridis(np.linspace(0.0, 0.9, len(rows)))
     for color, (_, row) in zip(colors, rows.iterrows()):
         after = _after_contact(grf[row["scenario"]])
-        ax_history.plot(after["t_after_contact_ms"], after["grf_per_hand_N"], color=color,
-                        label=f"{row[label_column]:g} {unit}")
+        ax_history.plot(
+            after["t_after_contact_ms"], after["grf_per_hand_N"], color=color, label=f"{row[label_column]:g} {unit}"
+        )
     ax_history.axhline(threshold_N, color="red", ls="--", lw=1, label=f"fracture threshold {threshold_N:g} N")
     ax_history.set(xlabel="time after hand contact [ms]", ylabel="GRF per hand $F_y$ [N]", title=f"(a) {title}")
     ax_history.legend(fontsize=8)
@@ -100,8 +109,13 @@ def stick_figure(grf: pd.DataFrame, l1_m: float, l2_m: float, n_snapshots: int =
     return fig
 
 
-def make_figures(summary_csv: str | Path, grf_csvs: dict[str, str], subject: dict, fracture_threshold_per_hand_N: float,
-                 out_dir: str | Path) -> dict[str, Path]:
+def make_figures(
+    summary_csv: str | Path,
+    grf_csvs: dict[str, str],
+    subject: dict,
+    fracture_threshold_per_hand_N: float,
+    out_dir: str | Path,
+) -> dict[str, Path]:
     """Draw Figs 6–10 into ``out_dir`` (names in ``FIGURE_FILES``) and return their paths.
 
     Parameters
@@ -133,18 +147,25 @@ def make_figures(summary_csv: str | Path, grf_csvs: dict[str, str], subject: dic
     ax.plot(after["t_after_contact_ms"], after["grf_per_hand_N"], label="per hand")
     ax.plot(after["t_after_contact_ms"], after["grf_total_N"], ls=":", label="both hands")
     ax.axhline(threshold, color="red", ls="--", lw=1, label=f"fracture threshold {threshold:g} N")
-    ax.set(xlabel="time after hand contact [ms]", ylabel="GRF $F_y$ [N]",
-           title=f"Fig 6: standing start, v0 = {v0:g} m/s, φ_arm = {phi:g}°")
+    ax.set(
+        xlabel="time after hand contact [ms]",
+        ylabel="GRF $F_y$ [N]",
+        title=f"Fig 6: standing start, v0 = {v0:g} m/s, φ_arm = {phi:g}°",
+    )
     ax.legend()
     fig.tight_layout()
-    _save(fig, paths["fig6"])
+    save_figure(fig, paths["fig6"])
 
-    _save(stick_figure(grf[name], subject["l1_m"], subject["l2_m"]), paths["fig7"])
+    save_figure(stick_figure(grf[name], subject["l1_m"], subject["l2_m"]), paths["fig7"])
 
     rows = summary[np.isclose(summary["v0_m_s"], v0)].sort_values("phi_arm_deg")
-    _save(_history_and_peaks(rows, grf, "phi_arm_deg", "φ_arm", "°", f"Fig 8: v0 = {v0:g} m/s", threshold), paths["fig8"])
+    save_figure(
+        _history_and_peaks(rows, grf, "phi_arm_deg", "φ_arm", "°", f"Fig 8: v0 = {v0:g} m/s", threshold), paths["fig8"]
+    )
     rows = summary[np.isclose(summary["phi_arm_deg"], phi)].sort_values("v0_m_s")
-    _save(_history_and_peaks(rows, grf, "v0_m_s", "$v_0$", "m/s", f"Fig 9: φ_arm = {phi:g}°", threshold), paths["fig9"])
+    save_figure(
+        _history_and_peaks(rows, grf, "v0_m_s", "$v_0$", "m/s", f"Fig 9: φ_arm = {phi:g}°", threshold), paths["fig9"]
+    )
 
     fig, ax = plt.subplots(figsize=(7, 4.2))
     for phi_value, rows in summary.sort_values("v0_m_s").groupby("phi_arm_deg"):
@@ -152,9 +173,12 @@ def make_figures(summary_csv: str | Path, grf_csvs: dict[str, str], subject: dic
     paper = np.array([(v0_, peak) for (v0_, _), peak in PAPER_PEAKS_PER_HAND_N.items()])
     ax.plot(paper[:, 0], paper[:, 1], "kx", label="paper §5.2 (φ_arm 0/15/30°)")
     ax.axhline(threshold, color="red", ls="--", lw=1, label=f"fracture threshold {threshold:g} N")
-    ax.set(xlabel="walking speed before the trip $v_0$ [m/s]", ylabel="peak GRF per hand $F_{y,max}$ [N]",
-           title="Fig 10: peak GRF per hand")
+    ax.set(
+        xlabel="walking speed before the trip $v_0$ [m/s]",
+        ylabel="peak GRF per hand $F_{y,max}$ [N]",
+        title="Fig 10: peak GRF per hand",
+    )
     ax.legend(fontsize=8)
     fig.tight_layout()
-    _save(fig, paths["fig10"])
+    save_figure(fig, paths["fig10"])
     return paths

@@ -17,13 +17,12 @@ from __future__ import annotations
 
 import contextlib
 import hashlib
-import json
 import logging
 import os
 import shutil
+from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Iterator
 
 import numpy as np
 import pydicom
@@ -41,8 +40,9 @@ from pydicom.uid import (
 )
 from scipy import ndimage
 
-from pipeline.atomic import atomic_path, write_text
-from pipeline.volume_io import write_volume
+from pipeline.atomic import atomic_path
+from pipeline.ct.volume_io import write_volume
+from pipeline.io import write_json
 
 log = logging.getLogger(__name__)
 
@@ -150,11 +150,13 @@ def write_ct_series(
     if syntax == JPEG2000Lossless and min(hu.shape[:2]) < 32:
         # openjpeg's encoder uses 6 resolution levels, which need 2**5 pixels per side
         raise ValueError(
-            f"transfer_syntax jpeg2000_lossless needs slices of at least 32 x 32 pixels, got {hu.shape[:2]}")
+            f"transfer_syntax jpeg2000_lossless needs slices of at least 32 x 32 pixels, got {hu.shape[:2]}"
+        )
     orientation, pixel_spacing, slice_mm, normal = _grid_geometry(affine)
     stored = np.clip(np.rint(hu - RESCALE_INTERCEPT_HU), -32768, 32767).astype(np.int16)
-    study_uid, series_uid, frame_uid = (generate_uid(entropy_srcs=[uid_entropy, part])
-                                        for part in ("study", "series", "frame-of-reference"))
+    study_uid, series_uid, frame_uid = (
+        generate_uid(entropy_srcs=[uid_entropy, part]) for part in ("study", "series", "frame-of-reference")
+    )
     order = range(hu.shape[2] - 1, -1, -1) if descending else range(hu.shape[2])
     folder = Path(folder)
     written = []
@@ -262,8 +264,9 @@ def scan_dicom_folder(folder: str | os.PathLike) -> dict[str, list[_SliceHeader]
     return series
 
 
-def select_series(series: dict[str, list[_SliceHeader]], folder, series_uid: str | None = None,
-                  config_key: str = "series_uid") -> list[_SliceHeader]:
+def select_series(
+    series: dict[str, list[_SliceHeader]], folder, series_uid: str | None = None, config_key: str = "series_uid"
+) -> list[_SliceHeader]:
     """Pick the series named by ``series_uid``, else the only CT series.
 
     Raises
@@ -272,23 +275,30 @@ def select_series(series: dict[str, list[_SliceHeader]], folder, series_uid: str
         The named series is absent or not CT; no CT series; or several CT
         series and none named (the message lists them, with slice counts).
     """
+
     def describe(uid):
         first = series[uid][0].header
         return f"{uid} ({first.get('Modality', '?')}, {len(series[uid])} files)"
 
     if series_uid:
         if series_uid not in series:
-            raise DicomSeriesError(f"dicom_dir {folder}: {config_key} {series_uid} not found; "
-                                   f"series present: {', '.join(describe(u) for u in sorted(series))}")
+            raise DicomSeriesError(
+                f"dicom_dir {folder}: {config_key} {series_uid} not found; "
+                f"series present: {', '.join(describe(u) for u in sorted(series))}"
+            )
         chosen = series[series_uid]
     else:
         ct = sorted(uid for uid, items in series.items() if items[0].header.get("Modality") == "CT")
         if not ct:
-            raise DicomSeriesError(f"dicom_dir {folder}: no CT series (Modality (0008,0060) found: "
-                                   f"{', '.join(describe(u) for u in sorted(series))})")
+            raise DicomSeriesError(
+                f"dicom_dir {folder}: no CT series (Modality (0008,0060) found: "
+                f"{', '.join(describe(u) for u in sorted(series))})"
+            )
         if len(ct) > 1:
-            raise DicomSeriesError(f"dicom_dir {folder}: {len(ct)} CT series, set {config_key} to one of: "
-                                   f"{', '.join(describe(u) for u in ct)}")
+            raise DicomSeriesError(
+                f"dicom_dir {folder}: {len(ct)} CT series, set {config_key} to one of: "
+                f"{', '.join(describe(u) for u in ct)}"
+            )
         chosen = series[ct[0]]
     for item in chosen:
         modality = item.header.get("Modality", "")
@@ -297,8 +307,9 @@ def select_series(series: dict[str, list[_SliceHeader]], folder, series_uid: str
     return chosen
 
 
-def sort_slices(slices: list[_SliceHeader],
-                spacing_tolerance_mm: float = 0.01) -> tuple[list[_SliceHeader], np.ndarray]:
+def sort_slices(
+    slices: list[_SliceHeader], spacing_tolerance_mm: float = 0.01
+) -> tuple[list[_SliceHeader], np.ndarray]:
     """Order slices along the slice normal and check that they form one regular grid.
 
     Parameters
@@ -331,18 +342,23 @@ def sort_slices(slices: list[_SliceHeader],
     for item in slices:
         frames = int(item.header.get("NumberOfFrames") or 1)
         if frames > 1:
-            raise DicomSeriesError(f"file {item.path}: NumberOfFrames (0028,0008) is {frames}; multi-frame (Enhanced "
-                                   "CT) images are not supported, export the series as single-frame CT images")
+            raise DicomSeriesError(
+                f"file {item.path}: NumberOfFrames (0028,0008) is {frames}; multi-frame (Enhanced "
+                "CT) images are not supported, export the series as single-frame CT images"
+            )
         for keyword, expected in reference.items():
             value = _require(item.header, keyword, item.path)
             same = np.allclose(np.array(value, dtype=float), np.array(expected, dtype=float), atol=1e-4)
             if not same:
-                raise DicomSeriesError(f"file {item.path}: {keyword} {_show(value)} differs from {_show(expected)} "
-                                       f"in file {first.path}")
+                raise DicomSeriesError(
+                    f"file {item.path}: {keyword} {_show(value)} differs from {_show(expected)} in file {first.path}"
+                )
         tilt = item.header.get("GantryDetectorTilt", 0) or 0
         if abs(float(tilt)) > _MAX_TILT_DEG:
-            raise DicomSeriesError(f"file {item.path}: GantryDetectorTilt (0018,1120) is {float(tilt):g} deg; "
-                                   "tilted series are not supported (resample to an untilted grid first)")
+            raise DicomSeriesError(
+                f"file {item.path}: GantryDetectorTilt (0018,1120) is {float(tilt):g} deg; "
+                "tilted series are not supported (resample to an untilted grid first)"
+            )
         positions.append(np.array(_require(item.header, "ImagePositionPatient", item.path), dtype=float))
     if len(slices) < 2:
         raise DicomSeriesError(f"file {first.path}: the series has a single slice; a volume needs at least 2")
@@ -356,24 +372,30 @@ def sort_slices(slices: list[_SliceHeader],
     gaps = np.diff(along)
     for n, gap in enumerate(gaps):
         if gap < spacing_tolerance_mm:
-            raise DicomSeriesError(f"files {ordered[n].path} and {ordered[n + 1].path}: duplicate slice position "
-                                   f"{along[n]:.3f} mm along the slice normal")
+            raise DicomSeriesError(
+                f"files {ordered[n].path} and {ordered[n + 1].path}: duplicate slice position "
+                f"{along[n]:.3f} mm along the slice normal"
+            )
     spacing = float(np.median(gaps))
     for n, gap in enumerate(gaps):
         if gap > 1.5 * spacing:
             raise DicomSeriesError(
                 f"missing slice between files {ordered[n].path} ({along[n]:.3f} mm) and {ordered[n + 1].path} "
-                f"({along[n + 1]:.3f} mm): gap {gap:.3f} mm, expected {spacing:.3f} mm")
+                f"({along[n + 1]:.3f} mm): gap {gap:.3f} mm, expected {spacing:.3f} mm"
+            )
         if abs(gap - spacing) > spacing_tolerance_mm:
             raise DicomSeriesError(
                 f"uneven slice spacing between files {ordered[n].path} and {ordered[n + 1].path}: gap {gap:.4f} mm, "
-                f"median {spacing:.4f} mm (tolerance ct.spacing_tolerance_mm = {spacing_tolerance_mm} mm)")
+                f"median {spacing:.4f} mm (tolerance ct.spacing_tolerance_mm = {spacing_tolerance_mm} mm)"
+            )
     span = positions[-1] - positions[0]
     lateral = span - np.dot(span, normal) * normal
     tilt_deg = np.degrees(np.arctan2(np.linalg.norm(lateral), np.dot(span, normal)))
     if tilt_deg > _MAX_TILT_DEG:
-        raise DicomSeriesError(f"file {ordered[-1].path}: ImagePositionPatient drifts {tilt_deg:.2f} deg off the "
-                               "slice normal (gantry tilt); tilted series are not supported")
+        raise DicomSeriesError(
+            f"file {ordered[-1].path}: ImagePositionPatient drifts {tilt_deg:.2f} deg off the "
+            "slice normal (gantry tilt); tilted series are not supported"
+        )
     pixel_spacing = np.array(reference["PixelSpacing"], dtype=float)
     affine = np.eye(4)
     affine[:3, 0] = row_dir * pixel_spacing[1]
@@ -395,16 +417,19 @@ def _read_hu_slice(path: Path, rows: int, columns: int) -> tuple[np.ndarray, str
     if not syntax.is_compressed:
         expected = rows * columns * int(ds.get("BitsAllocated", 16)) // 8 * int(ds.get("SamplesPerPixel", 1))
         if len(ds.PixelData) < expected:
-            raise DicomSeriesError(f"file {path}: PixelData (7FE0,0010) is truncated: "
-                                   f"{len(ds.PixelData)} bytes, expected {expected}")
+            raise DicomSeriesError(
+                f"file {path}: PixelData (7FE0,0010) is truncated: {len(ds.PixelData)} bytes, expected {expected}"
+            )
     try:
         pixels = ds.pixel_array
     except Exception as err:  # pydicom and its plugins raise many types; all mean "cannot decode"
-        raise DicomSeriesError(f"file {path}: cannot decode PixelData (7FE0,0010) in {syntax.name}: "
-                               f"{str(err).splitlines()[0]}") from err
+        raise DicomSeriesError(
+            f"file {path}: cannot decode PixelData (7FE0,0010) in {syntax.name}: {str(err).splitlines()[0]}"
+        ) from err
     if pixels.shape != (rows, columns):
-        raise DicomSeriesError(f"file {path}: PixelData decodes to shape {pixels.shape}, "
-                               f"expected Rows x Columns = {rows} x {columns}")
+        raise DicomSeriesError(
+            f"file {path}: PixelData decodes to shape {pixels.shape}, expected Rows x Columns = {rows} x {columns}"
+        )
     return (pixels.astype(np.float32) * np.float32(slope) + np.float32(intercept)).T, syntax.name
 
 
@@ -421,8 +446,13 @@ def _neighbour_reference(hu: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray
     return 0.5 * (hu[:, :, k - 1] + hu[:, :, k + 1]), np.abs(hu[:, :, k - 1] - hu[:, :, k + 1])
 
 
-def find_blanked_slices(hu: np.ndarray, pixel_area_mm2: float, air_hu: float = -900.0,
-                        contrast_hu: float = 300.0, min_area_mm2: float = 20.0) -> dict[int, np.ndarray]:
+def find_blanked_slices(
+    hu: np.ndarray,
+    pixel_area_mm2: float,
+    air_hu: float = -900.0,
+    contrast_hu: float = 300.0,
+    min_area_mm2: float = 20.0,
+) -> dict[int, np.ndarray]:
     """Find slices where part of the image was replaced by air although both neighbours agree it is not air.
 
     Parameters
@@ -469,6 +499,7 @@ def _repair(hu: np.ndarray, flagged: dict[int, np.ndarray]) -> None:
 
 def _acquisition_facts(header: pydicom.Dataset) -> dict:
     """The allow-listed, non-identifying acquisition facts of a series (None when absent)."""
+
     def number(keyword):
         value = header.get(keyword)
         return None if value in (None, "") else float(value)
@@ -553,11 +584,16 @@ def ingest_ct(
     pixel_area = float(np.linalg.norm(affine[:3, 0]) * np.linalg.norm(affine[:3, 1]))
     flagged = find_blanked_slices(hu, pixel_area, blank_air_hu, blank_contrast_hu, blank_min_area_mm2)
     if flagged:
-        found = "; ".join(f"slice {k} (file {ordered[k].path}, {mask.sum() * pixel_area:.0f} mm² of air where its "
-                          "neighbours have tissue)" for k, mask in sorted(flagged.items()))
+        found = "; ".join(
+            f"slice {k} (file {ordered[k].path}, {mask.sum() * pixel_area:.0f} mm² of air where its "
+            "neighbours have tissue)"
+            for k, mask in sorted(flagged.items())
+        )
         if not repair_blanked_slices:
-            raise DicomSeriesError(f"partly blanked slices: {found}; set config key ct.repair_blanked_slices: true "
-                                   "to interpolate them from their neighbours")
+            raise DicomSeriesError(
+                f"partly blanked slices: {found}; set config key ct.repair_blanked_slices: true "
+                "to interpolate them from their neighbours"
+            )
         log.warning("repairing partly blanked slices by interpolation: %s", found)
         _repair(hu, flagged)
     metadata = {
@@ -569,12 +605,13 @@ def ingest_ct(
         "affine": affine.tolist(),
         "transfer_syntaxes": sorted(syntaxes),
         "hu_range": [float(hu.min()), float(hu.max())],
-        "repaired_slices": [{"index": k, "area_mm2": round(float(mask.sum() * pixel_area), 3)}
-                            for k, mask in sorted(flagged.items())],
+        "repaired_slices": [
+            {"index": k, "area_mm2": round(float(mask.sum() * pixel_area), 3)} for k, mask in sorted(flagged.items())
+        ],
         "skipped_files": skipped,
         "pixel_sha256": pixel_sha256(hu),
     }
     log.info("ingested %d slices %s from %s", len(ordered), list(hu.shape), folder)
     write_volume(volume_path, hu, affine)
-    write_text(metadata_path, json.dumps(metadata, indent=2, sort_keys=True) + "\n")
+    write_json(metadata_path, metadata)
     return metadata

@@ -10,14 +10,28 @@ import numpy as np
 import pandas as pd
 from scipy.optimize import brentq
 
-from pipeline.atomic import atomic_path
-from pipeline.fall_model import (ArmMotion, Contact, Solver, Subject, contact_time_s,
-                                 initial_angular_velocity_rad_s, sample_fall, simulate_fall)
-from pipeline.fall_scenarios import (GRF_COLUMNS, PEAK_COLUMNS, SUMMARY_COLUMNS, Scenario, grid_scenario_name,
-                                     scenarios_from_config, theta2max_deg)
+from pipeline.fall.model import (
+    ArmMotion,
+    Contact,
+    Solver,
+    Subject,
+    contact_time_s,
+    initial_angular_velocity_rad_s,
+    sample_fall,
+    simulate_fall,
+)
+from pipeline.fall.scenarios import (
+    GRF_COLUMNS,
+    PEAK_COLUMNS,
+    SUMMARY_COLUMNS,
+    Scenario,
+    grid_scenario_name,
+    scenarios_from_config,
+    theta2max_deg,
+)
+from pipeline.io import write_csv
 
 LOG = logging.getLogger(__name__)
-FLOAT_FORMAT = "%.10g"
 #: Lower end of the bracket searched for the self-consistent T [s]; the upper end is ``t_max_s``.
 _T_BRACKET_LOW_S = 0.01
 
@@ -32,8 +46,9 @@ def solver_from_config(solver: dict) -> Solver:
     return Solver(**solver)
 
 
-def arm_motion(scenario: Scenario, subject: Subject, T_s: float | None = None,
-               lambda_1_s: float | None = None) -> ArmMotion:
+def arm_motion(
+    scenario: Scenario, subject: Subject, T_s: float | None = None, lambda_1_s: float | None = None
+) -> ArmMotion:
     """θ2(t) of a scenario, with its own T, λ unless given."""
     theta2max = math.radians(scenario.theta2max_deg)
     if scenario.constant_theta2:
@@ -50,8 +65,9 @@ def initial_angular_velocity(scenario: Scenario, subject: Subject) -> float:
     return initial_angular_velocity_rad_s(scenario.v0_m_s, subject)
 
 
-def self_consistent_timing(scenario: Scenario, subject: Subject, formulation: str, solver: Solver,
-                           t_max_s: float) -> tuple[float, float]:
+def self_consistent_timing(
+    scenario: Scenario, subject: Subject, formulation: str, solver: Solver, t_max_s: float
+) -> tuple[float, float]:
     """T [s] such that the hand lands exactly at t = T with λ = π/(2T), so θ2 reaches θ2max at impact.
 
     Solved with Brent's method on ``t_contact(T) − T`` over [0.01 s, t_max_s].
@@ -65,25 +81,45 @@ def self_consistent_timing(scenario: Scenario, subject: Subject, formulation: st
 
     def landing_lag_s(T):
         arm = arm_motion(scenario, subject, T, math.pi / (2.0 * T))
-        return contact_time_s(scenario.name, subject, arm, theta1_0, initial_angular_velocity(scenario, subject),
-                              formulation, solver, t_max_s) - T
+        return (
+            contact_time_s(
+                scenario.name,
+                subject,
+                arm,
+                theta1_0,
+                initial_angular_velocity(scenario, subject),
+                formulation,
+                solver,
+                t_max_s,
+            )
+            - T
+        )
 
     low, high = landing_lag_s(_T_BRACKET_LOW_S), landing_lag_s(t_max_s)
     if not low > 0.0 > high:
-        raise ValueError(f"fall scenario {scenario.name}: no self-consistent T in [{_T_BRACKET_LOW_S:g}, "
-                         f"{t_max_s:g}] s (t_contact − T = {low:.3g} s and {high:.3g} s at the ends)")
+        raise ValueError(
+            f"fall scenario {scenario.name}: no self-consistent T in [{_T_BRACKET_LOW_S:g}, "
+            f"{t_max_s:g}] s (t_contact − T = {low:.3g} s and {high:.3g} s at the ends)"
+        )
     T = brentq(landing_lag_s, _T_BRACKET_LOW_S, t_max_s, xtol=1e-12, rtol=1e-12)
     return T, math.pi / (2.0 * T)
 
 
-def resolve_timing(scenario: Scenario, subject: Subject, formulation: str, solver: Solver,
-                   t_max_s: float) -> Scenario:
+def resolve_timing(scenario: Scenario, subject: Subject, formulation: str, solver: Solver, t_max_s: float) -> Scenario:
     """The scenario with T and λ filled in (self-consistent ones found now)."""
     if scenario.constant_theta2 or scenario.T_s is not None:
         return scenario
     T, lam = self_consistent_timing(scenario, subject, formulation, solver, t_max_s)
-    return Scenario(scenario.name, scenario.v0_m_s, scenario.phi_arm_deg, scenario.theta2max_deg,
-                    scenario.theta1_0_deg, scenario.theta1_dot_0_rad_s, T, lam)
+    return Scenario(
+        scenario.name,
+        scenario.v0_m_s,
+        scenario.phi_arm_deg,
+        scenario.theta2max_deg,
+        scenario.theta1_0_deg,
+        scenario.theta1_dot_0_rad_s,
+        T,
+        lam,
+    )
 
 
 def run_scenario(scenario: Scenario, fall: dict) -> tuple[dict[str, np.ndarray], dict]:
@@ -91,10 +127,18 @@ def run_scenario(scenario: Scenario, fall: dict) -> tuple[dict[str, np.ndarray],
     subject = subject_from_config(fall["subject"])
     solver = solver_from_config(fall["solver"])
     scenario = resolve_timing(scenario, subject, fall["formulation"], solver, fall["t_max_s"])
-    result = simulate_fall(scenario.name, subject, Contact(**fall["contact"]), arm_motion(scenario, subject),
-                           math.radians(scenario.theta1_0_deg), initial_angular_velocity(scenario, subject),
-                           formulation=fall["formulation"], solver=solver, t_max_s=fall["t_max_s"],
-                           window_after_contact_s=fall["window_after_contact_s"])
+    result = simulate_fall(
+        scenario.name,
+        subject,
+        Contact(**fall["contact"]),
+        arm_motion(scenario, subject),
+        math.radians(scenario.theta1_0_deg),
+        initial_angular_velocity(scenario, subject),
+        formulation=fall["formulation"],
+        solver=solver,
+        t_max_s=fall["t_max_s"],
+        window_after_contact_s=fall["window_after_contact_s"],
+    )
     history = sample_fall(result, fall["sample_dt_before_contact_s"], fall["sample_dt_after_contact_s"])
     peak = int(np.argmax(history["grf_per_hand_N"]))
     contact_row = int(np.argmax(history["t_s"] >= result.t_contact_s))
@@ -113,11 +157,6 @@ def run_scenario(scenario: Scenario, fall: dict) -> tuple[dict[str, np.ndarray],
         "grf_peak_per_hand_N": history["grf_per_hand_N"][peak],
     }
     return history, row
-
-
-def _write_csv(frame: pd.DataFrame, path: str | Path) -> None:
-    with atomic_path(path) as tmp:
-        frame.to_csv(tmp, index=False, float_format=FLOAT_FORMAT, lineterminator="\n")
 
 
 def simulate_scenarios(fall: dict, grf_paths: dict[str, str], peaks_path: str | Path) -> pd.DataFrame:
@@ -143,12 +182,18 @@ def simulate_scenarios(fall: dict, grf_paths: dict[str, str], peaks_path: str | 
     for scenario in scenarios:
         histories[scenario.name], row = run_scenario(scenario, fall)
         rows.append(row)
-        LOG.info("%s: T %.4g s, contact at %.4f s, peak %.1f N per hand at %.4f s", scenario.name, row["T_s"],
-                 row["t_contact_s"], row["grf_peak_per_hand_N"], row["t_peak_s"])
+        LOG.info(
+            "%s: T %.4g s, contact at %.4f s, peak %.1f N per hand at %.4f s",
+            scenario.name,
+            row["T_s"],
+            row["t_contact_s"],
+            row["grf_peak_per_hand_N"],
+            row["t_peak_s"],
+        )
     for name, history in histories.items():
-        _write_csv(pd.DataFrame(history, columns=GRF_COLUMNS), grf_paths[name])
+        write_csv(grf_paths[name], pd.DataFrame(history, columns=GRF_COLUMNS))
     peaks = pd.DataFrame(rows, columns=PEAK_COLUMNS)
-    _write_csv(peaks, peaks_path)
+    write_csv(peaks_path, peaks)
     return peaks
 
 
@@ -156,7 +201,7 @@ def write_summary(peaks_path: str | Path, fracture_threshold_per_hand_N: float, 
     """``summary.csv``: ``peaks.csv`` plus whether each peak exceeds the per-hand fracture threshold."""
     summary = pd.read_csv(peaks_path)
     summary["exceeds_fracture_threshold"] = summary["grf_peak_per_hand_N"] > fracture_threshold_per_hand_N
-    _write_csv(summary[SUMMARY_COLUMNS], output)
+    write_csv(output, summary[SUMMARY_COLUMNS])
     return summary
 
 
@@ -173,22 +218,45 @@ def table2_comparison(fall: dict) -> pd.DataFrame:
         v0 = float(entry["v0_m_s"])
         for phi in fall["grid"]["phi_arm_deg"]:
             name = grid_scenario_name(v0, phi)
-            scenario = Scenario(name, v0, float(phi), theta2max_deg(phi, subject.l1_m, subject.l2_m), 90.0,
-                                None, float(entry["T_s"]), float(entry["lambda_1_s"]))
-            t_contact = contact_time_s(name, subject, arm_motion(scenario, subject), math.pi / 2.0,
-                                       initial_angular_velocity(scenario, subject), fall["formulation"], solver,
-                                       fall["t_max_s"])
+            scenario = Scenario(
+                name,
+                v0,
+                float(phi),
+                theta2max_deg(phi, subject.l1_m, subject.l2_m),
+                90.0,
+                None,
+                float(entry["T_s"]),
+                float(entry["lambda_1_s"]),
+            )
+            t_contact = contact_time_s(
+                name,
+                subject,
+                arm_motion(scenario, subject),
+                math.pi / 2.0,
+                initial_angular_velocity(scenario, subject),
+                fall["formulation"],
+                solver,
+                fall["t_max_s"],
+            )
             T, lam = self_consistent_timing(scenario, subject, fall["formulation"], solver, fall["t_max_s"])
             LOG.info("%s: paper T %.3g s lands at %.4f s; self-consistent T %.4f s", name, scenario.T_s, t_contact, T)
-            rows.append({"v0_m_s": v0, "phi_arm_deg": float(phi), "T_table_s": scenario.T_s,
-                         "lambda_table_1_s": scenario.lambda_1_s, "t_contact_table_s": t_contact,
-                         "T_self_consistent_s": T, "lambda_self_consistent_1_s": lam,
-                         "T_difference_percent": 100.0 * (T / scenario.T_s - 1.0)})
+            rows.append(
+                {
+                    "v0_m_s": v0,
+                    "phi_arm_deg": float(phi),
+                    "T_table_s": scenario.T_s,
+                    "lambda_table_1_s": scenario.lambda_1_s,
+                    "t_contact_table_s": t_contact,
+                    "T_self_consistent_s": T,
+                    "lambda_self_consistent_1_s": lam,
+                    "T_difference_percent": 100.0 * (T / scenario.T_s - 1.0),
+                }
+            )
     return pd.DataFrame(rows)
 
 
 def write_table2(fall: dict, output: str | Path) -> pd.DataFrame:
     """Write :func:`table2_comparison` to ``output`` (``table2.csv``)."""
     table = table2_comparison(fall)
-    _write_csv(table, output)
+    write_csv(output, table)
     return table

@@ -23,9 +23,9 @@ Two formulations:
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
-from functools import lru_cache
-from typing import Callable
+from functools import cache
 
 import numpy as np
 import sympy as sp
@@ -77,8 +77,17 @@ class Subject:
 
     def body_parameters(self) -> tuple[float, ...]:
         """Values in the order of :data:`PARAMETERS`."""
-        return (self.a1_m, self.a2_m, self.l1_m, self.l2_m, self.m1_kg, self.m2_kg,
-                self.I1_kg_m2, self.I2_kg_m2, self.g_m_s2)
+        return (
+            self.a1_m,
+            self.a2_m,
+            self.l1_m,
+            self.l2_m,
+            self.m1_kg,
+            self.m2_kg,
+            self.I1_kg_m2,
+            self.I2_kg_m2,
+            self.g_m_s2,
+        )
 
 
 @dataclass(frozen=True)
@@ -108,9 +117,11 @@ class ArmMotion:
             return self.theta2max_rad, 0.0, 0.0
         rise = self.theta2max_rad - self.theta20_rad
         lam = self.lambda_1_s
-        return (self.theta20_rad + rise * math.sin(lam * t_s) ** 2,
-                rise * lam * math.sin(2.0 * lam * t_s),
-                2.0 * rise * lam**2 * math.cos(2.0 * lam * t_s))
+        return (
+            self.theta20_rad + rise * math.sin(lam * t_s) ** 2,
+            rise * lam * math.sin(2.0 * lam * t_s),
+            2.0 * rise * lam**2 * math.cos(2.0 * lam * t_s),
+        )
 
 
 def initial_angular_velocity_rad_s(v0_m_s: float, subject: Subject) -> float:
@@ -144,7 +155,7 @@ PARAMETERS = sp.symbols("a1 a2 l1 l2 m1 m2 I1 I2 g", positive=True)
 KINEMATICS = sp.symbols("theta1 omega1 theta1_ddot theta2 omega2 theta2_ddot F_y")
 
 
-@lru_cache(maxsize=None)
+@cache
 def equations(formulation: str) -> dict[str, sp.Expr]:
     """Newton–Euler equations of §3.1 reduced to the one-DoF form.
 
@@ -178,10 +189,15 @@ def equations(formulation: str) -> dict[str, sp.Expr]:
     Ry = m1 * y1.diff(t, 2) + m1 * g - Py
 
     # eq. 3.3, both moment equations without their inertia terms
-    moments_1_without_M2 = (a1 * Rx * sp.sin(th1) - a1 * Ry * sp.cos(th1)
-                            + (l1 - a1) * Py * sp.cos(th1) - (l1 - a1) * Px * sp.sin(th1))
-    moments_2_without_M2 = (a2 * Py * sp.cos(alpha) + a2 * Px * sp.sin(alpha)
-                            + (l2 - a2) * Fy * sp.cos(alpha) + (l2 - a2) * Fx * sp.sin(alpha))
+    moments_1_without_M2 = (
+        a1 * Rx * sp.sin(th1) - a1 * Ry * sp.cos(th1) + (l1 - a1) * Py * sp.cos(th1) - (l1 - a1) * Px * sp.sin(th1)
+    )
+    moments_2_without_M2 = (
+        a2 * Py * sp.cos(alpha)
+        + a2 * Px * sp.sin(alpha)
+        + (l2 - a2) * Fy * sp.cos(alpha)
+        + (l2 - a2) * Fx * sp.sin(alpha)
+    )
     body2_angular_acc = th2.diff(t, 2) if formulation == "paper" else th1.diff(t, 2) + th2.diff(t, 2)
 
     def to_symbols(expr):
@@ -190,14 +206,18 @@ def equations(formulation: str) -> dict[str, sp.Expr]:
         return expr.subs({th1: th1_s, th2: th2_s})
 
     # eq. 3.5: the sum of both moment equations, where M2 cancels; linear in θ̈1
-    residual = to_symbols(I1 * th1.diff(t, 2) + I2 * body2_angular_acc
-                          - moments_1_without_M2 - moments_2_without_M2)
+    residual = to_symbols(I1 * th1.diff(t, 2) + I2 * body2_angular_acc - moments_1_without_M2 - moments_2_without_M2)
     theta1_ddot = -residual.subs(acc1_s, 0) / residual.diff(acc1_s)
 
     vx1, vy1, vx2, vy2 = (to_symbols(c.diff(t)) for c in (x1, y1, x2, y2))
     omega2_abs = w1_s + w2_s
-    energy = (m1 * (vx1**2 + vy1**2) / 2 + I1 * w1_s**2 / 2 + m2 * (vx2**2 + vy2**2) / 2
-              + I2 * omega2_abs**2 / 2 + g * (m1 * to_symbols(y1) + m2 * to_symbols(y2)))
+    energy = (
+        m1 * (vx1**2 + vy1**2) / 2
+        + I1 * w1_s**2 / 2
+        + m2 * (vx2**2 + vy2**2) / 2
+        + I2 * omega2_abs**2 / 2
+        + g * (m1 * to_symbols(y1) + m2 * to_symbols(y2))
+    )
     return {
         "theta1_ddot": theta1_ddot,
         "shoulder_torque": to_symbols(I2 * body2_angular_acc - moments_2_without_M2),
@@ -217,7 +237,7 @@ class CompiledModel:
     energy: Callable  # (θ1, θ̇1, θ2, θ̇2, *params)
 
 
-@lru_cache(maxsize=None)
+@cache
 def compiled(formulation: str) -> CompiledModel:
     """Compile :func:`equations` once per formulation (``math``-module lambdas)."""
     eq = equations(formulation)
@@ -226,8 +246,9 @@ def compiled(formulation: str) -> CompiledModel:
     return CompiledModel(
         theta1_ddot=sp.lambdify((th1, w1, th2, w2, acc2, Fy, *PARAMETERS), eq["theta1_ddot"], "math", cse=True),
         hand=sp.lambdify((*state, *PARAMETERS), (eq["hand_y"], eq["hand_vy"]), "math", cse=True),
-        shoulder_torque=sp.lambdify((th1, w1, acc1, th2, w2, acc2, Fy, *PARAMETERS),
-                                    eq["shoulder_torque"], "math", cse=True),
+        shoulder_torque=sp.lambdify(
+            (th1, w1, acc1, th2, w2, acc2, Fy, *PARAMETERS), eq["shoulder_torque"], "math", cse=True
+        ),
         energy=sp.lambdify((*state, *PARAMETERS), eq["energy"], "math", cse=True),
     )
 
@@ -297,8 +318,16 @@ def _integrate(rhs, t_span, s0, solver: Solver, breaks, event=None):
     edges = [t_span[0], *sorted(b for b in breaks if t_span[0] < b < t_span[1]), t_span[1]]
     pieces, s = [], np.asarray(s0, dtype=float)
     for start, stop in zip(edges[:-1], edges[1:]):
-        sol = solve_ivp(rhs, (start, stop), s, method=solver.method, rtol=solver.rtol, atol=solver.atol,
-                        dense_output=True, events=event)
+        sol = solve_ivp(
+            rhs,
+            (start, stop),
+            s,
+            method=solver.method,
+            rtol=solver.rtol,
+            atol=solver.atol,
+            dense_output=True,
+            events=event,
+        )
         if sol.status < 0:
             raise RuntimeError(f"fall integration failed at t = {sol.t[-1]:.6g} s: {sol.message}")
         if event is not None and sol.t_events[0].size:
@@ -310,9 +339,18 @@ def _integrate(rhs, t_span, s0, solver: Solver, breaks, event=None):
     return pieces, None
 
 
-def simulate_fall(name: str, subject: Subject, contact: Contact, arm: ArmMotion, theta1_0_rad: float,
-                  omega1_0_rad_s: float, formulation: str = "paper", solver: Solver = Solver(),
-                  t_max_s: float = 3.0, window_after_contact_s: float = 0.3) -> FallResult:
+def simulate_fall(
+    name: str,
+    subject: Subject,
+    contact: Contact,
+    arm: ArmMotion,
+    theta1_0_rad: float,
+    omega1_0_rad_s: float,
+    formulation: str = "paper",
+    solver: Solver = Solver(),
+    t_max_s: float = 3.0,
+    window_after_contact_s: float = 0.3,
+) -> FallResult:
     """Integrate one fall from the trip to ``window_after_contact_s`` after first hand contact.
 
     Parameters
@@ -344,16 +382,26 @@ def simulate_fall(name: str, subject: Subject, contact: Contact, arm: ArmMotion,
         raise ValueError(f"fall scenario {name}: the hand starts at or below the ground (y(0) <= 0)")
     falling, hit = _integrate(rhs, (0.0, t_max_s), s0, solver, [arm.T_s], event=hand_height)
     if hit is None:
-        raise NoContactError(f"fall scenario {name}: the hand never reaches the ground within "
-                             f"t_max_s = {t_max_s:g} s (raise fall.t_max_s or check θ1(0), θ2)")
+        raise NoContactError(
+            f"fall scenario {name}: the hand never reaches the ground within "
+            f"t_max_s = {t_max_s:g} s (raise fall.t_max_s or check θ1(0), θ2)"
+        )
     t_contact, s_contact = hit
     t_end = t_contact + window_after_contact_s
     impact, _ = _integrate(rhs, (t_contact, t_end), s_contact, solver, [arm.T_s])
     return FallResult(name, subject, contact, arm, formulation, t_contact, t_end, tuple(falling + impact))
 
 
-def contact_time_s(name: str, subject: Subject, arm: ArmMotion, theta1_0_rad: float, omega1_0_rad_s: float,
-                   formulation: str, solver: Solver, t_max_s: float) -> float:
+def contact_time_s(
+    name: str,
+    subject: Subject,
+    arm: ArmMotion,
+    theta1_0_rad: float,
+    omega1_0_rad_s: float,
+    formulation: str,
+    solver: Solver,
+    t_max_s: float,
+) -> float:
     """Time of first hand contact [s] (the fall up to contact does not depend on the contact law)."""
     model = compiled(formulation)
     rhs, hand_height = _rhs(model, subject, Contact(0.0, 0.0), arm)
@@ -445,8 +493,14 @@ def work_energy_balance(result: FallResult) -> dict[str, float]:
     if 0.0 < T < result.t_end_s:
         th1, w1 = result.state(T)[:, 0]
         th2_before, w2_before, _ = result.arm(T)
-        jump = (model.energy(th1, w1, result.arm.theta2max_rad, 0.0, *params)
-                - model.energy(th1, w1, th2_before, w2_before, *params))
+        jump = model.energy(th1, w1, result.arm.theta2max_rad, 0.0, *params) - model.energy(
+            th1, w1, th2_before, w2_before, *params
+        )
     delta = energy(result.t_end_s) - energy(0.0)
-    return {"delta_energy_J": delta, "shoulder_work_J": shoulder, "contact_work_J": contact,
-            "arm_jump_energy_J": jump, "residual_J": delta - shoulder - contact - jump}
+    return {
+        "delta_energy_J": delta,
+        "shoulder_work_J": shoulder,
+        "contact_work_J": contact,
+        "arm_jump_energy_J": jump,
+        "residual_J": delta - shoulder - contact - jump,
+    }

@@ -22,9 +22,11 @@ import gmsh
 import meshio
 import numpy as np
 
-from pipeline.atomic import atomic_path, write_text
-from pipeline.bone_axes import bone_axes, write_bone_axes
-from pipeline.volume_io import read_volume
+from pipeline.atomic import atomic_path
+from pipeline.ct.volume_io import read_volume
+from pipeline.io import write_json
+from pipeline.mesh.bone_axes import bone_axes, write_bone_axes
+from pipeline.tetra import tet_volumes_mm3
 
 log = logging.getLogger(__name__)
 
@@ -59,12 +61,6 @@ class TetMesh:
     n_corner: int
 
 
-def tet_volumes_mm3(points_mm: np.ndarray, tets: np.ndarray) -> np.ndarray:
-    """Signed volumes (mm³) of 4-node tetrahedra; positive for VTK/gmsh orientation."""
-    x = points_mm[tets[:, :4]]
-    return np.einsum("ij,ij->i", np.cross(x[:, 1] - x[:, 0], x[:, 2] - x[:, 0]), x[:, 3] - x[:, 0]) / 6.0
-
-
 def dihedral_angles_deg(points_mm: np.ndarray, tets: np.ndarray) -> np.ndarray:
     """The six interior dihedral angles (degrees) of each tetrahedron, shape (m, 6).
 
@@ -88,7 +84,8 @@ def radius_ratios(points_mm: np.ndarray, tets: np.ndarray) -> np.ndarray:
     a, b, c = x[:, 1] - x[:, 0], x[:, 2] - x[:, 0], x[:, 3] - x[:, 0]
     vol6 = np.abs(np.einsum("ij,ij->i", np.cross(a, b), c))
     area2 = sum(
-        np.linalg.norm(np.cross(x[:, j] - x[:, i], x[:, k] - x[:, i]), axis=1) for i, j, k in ((1, 2, 3), (0, 2, 3), (0, 1, 3), (0, 1, 2))
+        np.linalg.norm(np.cross(x[:, j] - x[:, i], x[:, k] - x[:, i]), axis=1)
+        for i, j, k in ((1, 2, 3), (0, 2, 3), (0, 1, 3), (0, 1, 2))
     )
     r_in = vol6 / area2
     circ = (
@@ -199,7 +196,10 @@ def tetrahedralize(
     """
     mesh = _compact(*_gmsh_tetrahedralize(vertices_mm, faces, None, algorithm, optimize_netgen))
     if target_elements is not None and len(mesh.tet4) < target_elements * (1 - tolerance):
-        edges = np.asarray(vertices_mm)[np.asarray(faces)[:, [0, 1, 2]]] - np.asarray(vertices_mm)[np.asarray(faces)[:, [1, 2, 0]]]
+        edges = (
+            np.asarray(vertices_mm)[np.asarray(faces)[:, [0, 1, 2]]]
+            - np.asarray(vertices_mm)[np.asarray(faces)[:, [1, 2, 0]]]
+        )
         size_mm = float(np.linalg.norm(edges, axis=2).mean())
         for _ in range(max_iterations):
             size_mm *= (len(mesh.tet4) / target_elements) ** (1.0 / 3.0)
@@ -209,7 +209,9 @@ def tetrahedralize(
     elif target_elements is not None and len(mesh.tet4) > target_elements * (1 + tolerance):
         log.warning(
             "the surface alone gives %d tetrahedra, more than mesh.target_elements=%d: "
-            "lower surface.target_triangles to coarsen", len(mesh.tet4), target_elements,
+            "lower surface.target_triangles to coarsen",
+            len(mesh.tet4),
+            target_elements,
         )
     inverted = int(np.sum(tet_volumes_mm3(mesh.points_mm, mesh.tet4) <= 0))
     if inverted:
@@ -232,7 +234,9 @@ def write_tet_meshes(mesh: TetMesh, tet4_out: str | Path, tet10_out: str | Path,
     """Write the 4-node and 10-node meshes as VTU (ParaView), with optional per-element data."""
     data = {name: [np.asarray(values)] for name, values in (cell_data or {}).items()}
     with atomic_path(tet4_out) as tmp:
-        meshio.write(tmp, meshio.Mesh(mesh.points_mm[: mesh.n_corner], [("tetra", mesh.tet4)], cell_data=data), file_format="vtu")
+        meshio.write(
+            tmp, meshio.Mesh(mesh.points_mm[: mesh.n_corner], [("tetra", mesh.tet4)], cell_data=data), file_format="vtu"
+        )
     with atomic_path(tet10_out) as tmp:
         meshio.write(tmp, meshio.Mesh(mesh.points_mm, [("tetra10", mesh.tet10)], cell_data=data), file_format="vtu")
 
@@ -276,7 +280,12 @@ def run_volume_mesh(
     """
     vertices, faces = read_surface(surface)
     started = time.perf_counter()
-    log.info("meshing %d surface triangles with gmsh %s, target %d tets", len(faces), settings["algorithm"], settings["target_elements"])
+    log.info(
+        "meshing %d surface triangles with gmsh %s, target %d tets",
+        len(faces),
+        settings["algorithm"],
+        settings["target_elements"],
+    )
     mesh = tetrahedralize(
         vertices,
         faces,
@@ -300,10 +309,14 @@ def run_volume_mesh(
     )
     log.info(
         "mesh: %d tets, volume %.0f mm³ (%+.2f %% vs mask), min dihedral %.1f°, length %.1f mm, distal end %s",
-        report["elements"], report["volume_mm3"], 100 * report["volume_error_vs_mask"],
-        report["min_dihedral_deg"], axes["length_mm"], axes["distal_end"],
+        report["elements"],
+        report["volume_mm3"],
+        100 * report["volume_error_vs_mask"],
+        report["min_dihedral_deg"],
+        axes["length_mm"],
+        axes["distal_end"],
     )
     write_tet_meshes(mesh, tet4_out, tet10_out)
-    write_text(quality_out, json.dumps(report, indent=2, sort_keys=True) + "\n")
+    write_json(quality_out, report)
     write_bone_axes(axes_out, axes)
     return report

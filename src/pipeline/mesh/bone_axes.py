@@ -10,12 +10,11 @@ The result is the ``bone_axes.json`` contract in docs/architecture.md.
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import numpy as np
 
-from pipeline.atomic import write_text
+from pipeline.io import write_json
 
 DISTAL_END_CHOICES = ("auto", "first_slice", "last_slice")
 
@@ -112,4 +111,4 @@ def bone_axes(
 
 def write_bone_axes(path: str | Path, axes: dict) -> None:
     """Write ``bone_axes.json`` (sorted keys, stable float text)."""
-    write_text(path, json.dumps(axes, indent=2, sort_keys=True) + "\n")
+    write_json(path, axes)

@@ -29,8 +29,8 @@ import numpy as np
 from scipy.interpolate import PchipInterpolator
 from scipy.ndimage import gaussian_filter
 
-from pipeline.dicom_io import write_ct_series
-from pipeline.volume_io import write_volume
+from pipeline.ct.dicom_io import write_ct_series
+from pipeline.ct.volume_io import write_volume
 
 HU_AIR = -1000.0
 HU_FAT = -100.0
@@ -40,18 +40,75 @@ LABEL_RADIUS, LABEL_ULNA, LABEL_CARPAL = 1, 2, 3
 
 # Knots are given for a 240 mm radius and scaled with ``length_mm``;
 # (s_mm, value_mm) pairs from adult radius/ulna anatomy.
-_RADIUS_HALF_WIDTH = [(0, 9.5), (3, 10.0), (9, 10.0), (13, 8.5), (20, 6.5), (60, 6.8), (120, 7.0), (170, 7.5),
-                      (195, 10.0), (215, 13.5), (228, 15.0), (240, 15.0)]
-_RADIUS_HALF_DEPTH = [(0, 9.5), (3, 10.0), (9, 10.0), (13, 8.5), (20, 6.4), (120, 6.5), (170, 6.8), (195, 7.5),
-                      (215, 9.0), (228, 10.0), (240, 10.0)]
-_RADIUS_CORTEX = [(0, 1.0), (9, 1.0), (14, 1.5), (30, 2.3), (50, 2.6), (150, 2.6), (180, 2.0), (205, 1.2),
-                  (215, 1.0), (240, 1.0)]
+_RADIUS_HALF_WIDTH = [
+    (0, 9.5),
+    (3, 10.0),
+    (9, 10.0),
+    (13, 8.5),
+    (20, 6.5),
+    (60, 6.8),
+    (120, 7.0),
+    (170, 7.5),
+    (195, 10.0),
+    (215, 13.5),
+    (228, 15.0),
+    (240, 15.0),
+]
+_RADIUS_HALF_DEPTH = [
+    (0, 9.5),
+    (3, 10.0),
+    (9, 10.0),
+    (13, 8.5),
+    (20, 6.4),
+    (120, 6.5),
+    (170, 6.8),
+    (195, 7.5),
+    (215, 9.0),
+    (228, 10.0),
+    (240, 10.0),
+]
+_RADIUS_CORTEX = [
+    (0, 1.0),
+    (9, 1.0),
+    (14, 1.5),
+    (30, 2.3),
+    (50, 2.6),
+    (150, 2.6),
+    (180, 2.0),
+    (205, 1.2),
+    (215, 1.0),
+    (240, 1.0),
+]
 _RADIUS_CORTEX_HU = [(0, 1300), (30, 1500), (60, 1700), (160, 1700), (200, 1450), (240, 1300)]
 _RADIUS_TRABECULAR_HU = [(0, 320), (20, 250), (195, 200), (230, 300), (240, 380)]
-_ULNA_HALF_WIDTH = [(-18, 9.0), (-12, 11.0), (0, 11.5), (10, 10.0), (25, 8.0), (60, 7.0), (150, 6.0), (200, 5.5),
-                    (214, 6.5), (222, 8.0), (230, 8.0), (236, 7.5)]
-_ULNA_HALF_DEPTH = [(-18, 11.0), (-12, 12.0), (0, 12.0), (10, 10.0), (25, 8.0), (60, 6.5), (150, 5.5), (200, 5.5),
-                    (214, 6.5), (222, 8.0), (230, 8.0), (236, 7.5)]
+_ULNA_HALF_WIDTH = [
+    (-18, 9.0),
+    (-12, 11.0),
+    (0, 11.5),
+    (10, 10.0),
+    (25, 8.0),
+    (60, 7.0),
+    (150, 6.0),
+    (200, 5.5),
+    (214, 6.5),
+    (222, 8.0),
+    (230, 8.0),
+    (236, 7.5),
+]
+_ULNA_HALF_DEPTH = [
+    (-18, 11.0),
+    (-12, 12.0),
+    (0, 12.0),
+    (10, 10.0),
+    (25, 8.0),
+    (60, 6.5),
+    (150, 5.5),
+    (200, 5.5),
+    (214, 6.5),
+    (222, 8.0),
+    (230, 8.0),
+    (236, 7.5),
+]
 _ULNA_CORTEX = [(-18, 1.0), (0, 1.5), (40, 2.5), (170, 2.5), (205, 1.0), (236, 1.0)]
 _ULNA_CORTEX_HU = [(-18, 1300), (40, 1650), (170, 1650), (236, 1300)]
 _ULNA_TRABECULAR_HU = [(-18, 300), (236, 300)]
@@ -118,7 +175,8 @@ class PhantomOptions:
                 raise ValueError(f"phantom option {name} must be >= 0, got {getattr(self, name)}")
         if self.distal_end not in ("first_slice", "last_slice"):
             raise ValueError(
-                f"phantom option distal_end must be 'first_slice' or 'last_slice', got {self.distal_end!r}")
+                f"phantom option distal_end must be 'first_slice' or 'last_slice', got {self.distal_end!r}"
+            )
 
 
 @dataclass(frozen=True)
@@ -222,8 +280,10 @@ class _Painter:
     def paint(self, cu, cv, a, b, hu, trabecular_weight=0.0, accumulate=None) -> None:
         """Paint one elliptical stack; add its pixel fractions to ``accumulate`` if given."""
         n_sub = self.hu.shape[2]
-        cu, cv, a, b, hu, weight = (np.broadcast_to(np.asarray(x, dtype=np.float32), (1, 1, n_sub))
-                                    for x in (cu, cv, a, b, hu, trabecular_weight))
+        cu, cv, a, b, hu, weight = (
+            np.broadcast_to(np.asarray(x, dtype=np.float32), (1, 1, n_sub))
+            for x in (cu, cv, a, b, hu, trabecular_weight)
+        )
         present = ((a > 1e-6) & (b > 1e-6)).ravel()
         if not present.any():
             return
@@ -232,10 +292,12 @@ class _Painter:
         cu, cv, a, b, hu, weight = (x[..., k_block] for x in (cu, cv, a, b, hu, weight))
         on = present[k_block]
         u_axis, v_axis = self.u[:, 0, 0], self.v[0, :, 0]
-        i0, i1 = np.searchsorted(u_axis, [(cu - a).ravel()[on].min() - self.pixel_mm,
-                                          (cu + a).ravel()[on].max() + self.pixel_mm])
-        j0, j1 = np.searchsorted(v_axis, [(cv - b).ravel()[on].min() - self.pixel_mm,
-                                          (cv + b).ravel()[on].max() + self.pixel_mm])
+        i0, i1 = np.searchsorted(
+            u_axis, [(cu - a).ravel()[on].min() - self.pixel_mm, (cu + a).ravel()[on].max() + self.pixel_mm]
+        )
+        j0, j1 = np.searchsorted(
+            v_axis, [(cv - b).ravel()[on].min() - self.pixel_mm, (cv + b).ravel()[on].max() + self.pixel_mm]
+        )
         block = (slice(i0, i1), slice(j0, j1), k_block)
         frac = _ellipse_fraction(self.u[i0:i1], self.v[:, j0:j1], cu, cv, a, b, self.pixel_mm)
         hu_block = self.hu[block]
@@ -331,16 +393,40 @@ def forearm_phantom(seed: int = 0, **options) -> Phantom:
         a, b = _profile(half_width, s, scale), _profile(half_depth, s, scale)
         outer_round = _end_rounding(s, *s_range)
         core_round = _end_rounding(s, s_range[0] + cap[0], s_range[1] - cap[1])
-        painter.bone(u_centre, 0.0, (a * outer_round, b * outer_round), (a * core_round - t, b * core_round - t),
-                     _profile(cortex_hu, s, scale), _profile(trabecular_hu, s, scale), marrow, accumulate)
+        painter.bone(
+            u_centre,
+            0.0,
+            (a * outer_round, b * outer_round),
+            (a * core_round - t, b * core_round - t),
+            _profile(cortex_hu, s, scale),
+            _profile(trabecular_hu, s, scale),
+            marrow,
+            accumulate,
+        )
 
     radius = np.zeros_like(painter.hu)
-    long_bone(radius_u(s), (0.0, o.length_mm), _RADIUS_HALF_WIDTH, _RADIUS_HALF_DEPTH, _RADIUS_CORTEX,
-              _RADIUS_CORTEX_HU, _RADIUS_TRABECULAR_HU, radius)
+    long_bone(
+        radius_u(s),
+        (0.0, o.length_mm),
+        _RADIUS_HALF_WIDTH,
+        _RADIUS_HALF_DEPTH,
+        _RADIUS_CORTEX,
+        _RADIUS_CORTEX_HU,
+        _RADIUS_TRABECULAR_HU,
+        radius,
+    )
     ulna_s = (_ULNA_HALF_WIDTH[0][0] * scale, _ULNA_HALF_WIDTH[-1][0] * scale)
     ulna = np.zeros_like(painter.hu)
-    long_bone(_ulna_centre_u(s, radius_u, o, scale), ulna_s, _ULNA_HALF_WIDTH, _ULNA_HALF_DEPTH, _ULNA_CORTEX,
-              _ULNA_CORTEX_HU, _ULNA_TRABECULAR_HU, ulna)
+    long_bone(
+        _ulna_centre_u(s, radius_u, o, scale),
+        ulna_s,
+        _ULNA_HALF_WIDTH,
+        _ULNA_HALF_DEPTH,
+        _ULNA_CORTEX,
+        _ULNA_CORTEX_HU,
+        _ULNA_TRABECULAR_HU,
+        ulna,
+    )
     carpal = np.zeros_like(radius)
     radius_end_u = float(radius_u(np.array(o.length_mm)))
     ulna_end_u = float(_ulna_centre_u(np.array(ulna_s[1]), radius_u, o, scale))
@@ -348,16 +434,24 @@ def forearm_phantom(seed: int = 0, **options) -> Phantom:
         # An ellipsoid's cross-section at s is an ellipse scaled by sqrt(1 − ((s − cs)/a_s)²).
         shrink = np.sqrt(np.clip(1.0 - ((s - cs) / a_s) ** 2, 0.0, None))
         core_shrink = np.sqrt(np.clip(1.0 - ((s - cs) / (a_s - _CARPAL_CORTEX_MM)) ** 2, 0.0, None))
-        painter.bone(cu, cv, (au * shrink, av * shrink),
-                     ((au - _CARPAL_CORTEX_MM) * core_shrink, (av - _CARPAL_CORTEX_MM) * core_shrink),
-                     _CARPAL_CORTEX_HU, _CARPAL_TRABECULAR_HU, 0.0, carpal)
+        painter.bone(
+            cu,
+            cv,
+            (au * shrink, av * shrink),
+            ((au - _CARPAL_CORTEX_MM) * core_shrink, (av - _CARPAL_CORTEX_MM) * core_shrink),
+            _CARPAL_CORTEX_HU,
+            _CARPAL_TRABECULAR_HU,
+            0.0,
+            carpal,
+        )
 
     def per_slice(sub):
         return sub.reshape(shape[0], shape[1], shape[2], n_sub).mean(axis=-1)
 
     # a voxel belongs to the bone covering more than half of it (the 0.5 "background" wins ties)
-    fractions = np.stack([np.full(tuple(shape), 0.5, np.float32), per_slice(radius), per_slice(ulna),
-                          per_slice(carpal)])
+    fractions = np.stack(
+        [np.full(tuple(shape), 0.5, np.float32), per_slice(radius), per_slice(ulna), per_slice(carpal)]
+    )
     labels = np.argmax(fractions, axis=0).astype(np.uint8)
 
     rng = np.random.default_rng(seed)
@@ -437,7 +531,7 @@ def write_phantom_dataset(
     seed : int
         Phantom seed (noise, texture, UIDs, fake patient tags).
     transfer_syntax : str
-        A key of :data:`pipeline.dicom_io.TRANSFER_SYNTAXES`.
+        A key of :data:`pipeline.ct.dicom_io.TRANSFER_SYNTAXES`.
     slice_order : {"ascending", "descending"}
         File/instance numbering along +z or from the top slice down.
     **options
@@ -452,7 +546,14 @@ def write_phantom_dataset(
         raise ValueError(f"phantom option slice_order must be 'ascending' or 'descending', got {slice_order!r}")
     phantom = forearm_phantom(seed, **options)
     entropy = json.dumps({"seed": seed, **dataclasses.asdict(phantom.options)}, sort_keys=True)
-    write_ct_series(dicom_dir, phantom.hu, phantom.affine, synthetic_patient_tags(seed), f"forearm-phantom {entropy}",
-                    transfer_syntax=transfer_syntax, descending=slice_order == "descending")
+    write_ct_series(
+        dicom_dir,
+        phantom.hu,
+        phantom.affine,
+        synthetic_patient_tags(seed),
+        f"forearm-phantom {entropy}",
+        transfer_syntax=transfer_syntax,
+        descending=slice_order == "descending",
+    )
     write_volume(truth_path, (phantom.labels == LABEL_RADIUS).astype(np.uint8), phantom.affine)
     return phantom

@@ -14,7 +14,6 @@ mapped to voxels with the volume's affine.
 
 from __future__ import annotations
 
-import json
 import logging
 from dataclasses import dataclass
 from pathlib import Path
@@ -23,8 +22,8 @@ import numpy as np
 from scipy import ndimage as ndi
 from skimage.segmentation import watershed
 
-from pipeline.atomic import write_text
-from pipeline.volume_io import read_volume, voxel_volume_mm3, write_volume
+from pipeline.ct.volume_io import mm_to_voxel, read_volume, voxel_spacing_mm, voxel_volume_mm3, write_volume
+from pipeline.io import write_json
 
 log = logging.getLogger(__name__)
 
@@ -76,18 +75,6 @@ def with_dataset_overrides(block: dict, dataset: dict | None) -> dict:
         if key in merged and (dataset or {}).get(key) is not None:
             merged[key] = dataset[key]
     return merged
-
-
-def voxel_spacing_mm(affine: np.ndarray) -> np.ndarray:
-    """Voxel edge lengths (mm) along i, j, k from a 4×4 IJK→LPS affine."""
-    return np.linalg.norm(np.asarray(affine, float)[:3, :3], axis=0)
-
-
-def mm_to_voxel(points_mm: np.ndarray, affine: np.ndarray) -> np.ndarray:
-    """Map patient points (mm, ``(..., 3)``) to fractional voxel indices ``(..., 3)``."""
-    inverse = np.linalg.inv(np.asarray(affine, float))
-    points = np.asarray(points_mm, float)
-    return points @ inverse[:3, :3].T + inverse[:3, 3]
 
 
 def roi_box_mask(shape: tuple[int, int, int], affine: np.ndarray, roi_mm) -> np.ndarray:
@@ -278,7 +265,9 @@ def segment_bone(
     if seed_mm is not None:
         ijk = np.rint(mm_to_voxel(np.asarray(seed_mm, float), affine))
         if np.any(ijk < 0) or np.any(ijk >= hu.shape):
-            raise SegmentationError(f"config key segmentation.seed_mm: point {list(seed_mm)} mm is outside the CT volume")
+            raise SegmentationError(
+                f"config key segmentation.seed_mm: point {list(seed_mm)} mm is outside the CT volume"
+            )
     bone = hu >= threshold_hu
     if roi_mm is not None:
         bone &= roi_box_mask(hu.shape, affine, roi_mm)
@@ -380,5 +369,5 @@ def run_segmentation(
     report = segmentation_report(seg, affine, settings, truth_mask)
     log.info("segmented %d voxels (%.0f mm³), %d bones found", report["voxels"], report["volume_mm3"], seg.n_bones)
     write_volume(mask_out, seg.mask.astype(np.uint8), affine)
-    write_text(report_out, json.dumps(report, indent=2, sort_keys=True) + "\n")
+    write_json(report_out, report)
     return report

@@ -18,10 +18,19 @@ from dataclasses import dataclass
 from pipeline.config import SCHEMA_PATH, ConfigError, validate_config
 
 GRF_COLUMNS = ["t_s", "theta1_deg", "theta2_deg", "hand_y_m", "hand_vy_m_s", "grf_total_N", "grf_per_hand_N"]
-PEAK_COLUMNS = ["scenario", "v0_m_s", "phi_arm_deg", "theta2max_deg", "T_s", "lambda_1_s", "t_contact_s",
-                "t_peak_s", "grf_peak_per_hand_N"]
+PEAK_COLUMNS = [
+    "scenario",
+    "v0_m_s",
+    "phi_arm_deg",
+    "theta2max_deg",
+    "T_s",
+    "lambda_1_s",
+    "t_contact_s",
+    "t_peak_s",
+    "grf_peak_per_hand_N",
+]
 SUMMARY_COLUMNS = [*PEAK_COLUMNS, "exceeds_fracture_threshold"]
-#: Figures drawn by :mod:`pipeline.fall_figures` into ``results/fall/figures/``.
+#: Figures drawn by :mod:`pipeline.fall.figures` into ``results/fall/figures/``.
 FIGURE_FILES = {
     "fig6": "fig6_grf_history.png",
     "fig7": "fig7_stick_figure.png",
@@ -92,8 +101,10 @@ def table2_timing(v0_m_s: float, table2: list[dict], scenario: str) -> tuple[flo
         if math.isclose(row["v0_m_s"], v0_m_s, rel_tol=0.0, abs_tol=1e-9):
             return float(row["T_s"]), float(row["lambda_1_s"])
     known = ", ".join(f"{row['v0_m_s']:g}" for row in table2)
-    raise ValueError(f"config key fall.mode: scenario {scenario} has v0_m_s = {v0_m_s:g}, which is not in "
-                     f"fall.table2 (v0 = {known} m/s); use mode self_consistent or give the scenario T_s and lambda_1_s")
+    raise ValueError(
+        f"config key fall.mode: scenario {scenario} has v0_m_s = {v0_m_s:g}, which is not in "
+        f"fall.table2 (v0 = {known} m/s); use mode self_consistent or give the scenario T_s and lambda_1_s"
+    )
 
 
 def scenarios_from_config(fall: dict) -> list[Scenario]:
@@ -134,8 +145,11 @@ def scenarios_from_config(fall: dict) -> list[Scenario]:
         theta1_dot = None if spec["theta1_dot_0_rad_s"] is None else float(spec["theta1_dot_0_rad_s"])
         if spec["theta2_const_deg"] is not None:
             theta2 = float(spec["theta2_const_deg"])
-            scenarios.append(Scenario(name, v0, None, theta2, float(spec["theta1_0_deg"]), theta1_dot,
-                                      None, None, constant_theta2=True))
+            scenarios.append(
+                Scenario(
+                    name, v0, None, theta2, float(spec["theta1_0_deg"]), theta1_dot, None, None, constant_theta2=True
+                )
+            )
             continue
         timing = None if spec["T_s"] is None else (float(spec["T_s"]), float(spec["lambda_1_s"]))
         scenarios.append(swing(name, v0, float(spec["phi_arm_deg"]), float(spec["theta1_0_deg"]), theta1_dot, timing))

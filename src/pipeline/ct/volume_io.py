@@ -90,8 +90,9 @@ def write_volume(path: str | os.PathLike, array: np.ndarray, affine: np.ndarray)
         "endian": "little",
     }
     buffer = io.BytesIO()
-    nrrd.write(buffer, array.astype(array.dtype.newbyteorder("<"), copy=False), header, compression_level=1,
-               index_order="F")
+    nrrd.write(
+        buffer, array.astype(array.dtype.newbyteorder("<"), copy=False), header, compression_level=1, index_order="F"
+    )
     lines = buffer.getvalue().split(b"\n", 8)
     # Identical inputs must give identical bytes: drop the "# on <date>" comment.
     lines = [line for line in lines[:-1] if not line.startswith(b"# on ")] + lines[-1:]
@@ -147,3 +148,15 @@ def read_volume(path: str | os.PathLike) -> tuple[np.ndarray, np.ndarray]:
     affine[:3, :3] = (directions * sign).T
     affine[:3, 3] = np.asarray(header["space origin"], dtype=float) * sign
     return array, affine
+
+
+def voxel_spacing_mm(affine: np.ndarray) -> np.ndarray:
+    """Voxel edge lengths (mm) along i, j, k from a 4×4 IJK→LPS affine."""
+    return np.linalg.norm(np.asarray(affine, float)[:3, :3], axis=0)
+
+
+def mm_to_voxel(points_mm: np.ndarray, affine: np.ndarray) -> np.ndarray:
+    """Map patient points (mm, ``(..., 3)``) to fractional voxel indices ``(..., 3)``."""
+    inverse = np.linalg.inv(np.asarray(affine, float))
+    points = np.asarray(points_mm, float)
+    return points @ inverse[:3, :3].T + inverse[:3, 3]

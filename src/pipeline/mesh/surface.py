@@ -11,7 +11,6 @@ through it, so the volume is restored afterwards by a uniform normal offset.
 
 from __future__ import annotations
 
-import json
 import logging
 from pathlib import Path
 
@@ -22,9 +21,9 @@ import trimesh
 from scipy import ndimage as ndi
 from skimage import measure
 
-from pipeline.atomic import atomic_path, write_text
-from pipeline.segmentation import voxel_spacing_mm
-from pipeline.volume_io import read_volume, voxel_volume_mm3
+from pipeline.atomic import atomic_path
+from pipeline.ct.volume_io import read_volume, voxel_spacing_mm, voxel_volume_mm3
+from pipeline.io import write_json
 
 log = logging.getLogger(__name__)
 
@@ -160,7 +159,9 @@ def bone_surface(mask: np.ndarray, affine: np.ndarray, settings: dict) -> tuple[
         raise SurfaceError("the bone mask is empty")
     mask_volume_mm3 = float(mask.sum()) * voxel_volume_mm3(affine)
     verts, faces = marching_cubes_mm(mask, affine, settings["blur_mm"])
-    verts = taubin_smooth(verts, faces, settings["smoothing_iterations"], settings["taubin_lambda"], settings["taubin_mu"])
+    verts = taubin_smooth(
+        verts, faces, settings["smoothing_iterations"], settings["taubin_lambda"], settings["taubin_mu"]
+    )
     verts, faces = remesh_to_triangles(verts, faces, settings["target_triangles"], settings["remesh_iterations"])
     verts = restore_volume(verts, faces, mask_volume_mm3)
     report = surface_quality(verts, faces)
@@ -169,7 +170,8 @@ def bone_surface(mask: np.ndarray, affine: np.ndarray, settings: dict) -> tuple[
         log.warning(
             "the surface has %d handle(s) (Euler number %d): the mask has tunnels; "
             "raise segmentation.closing_iterations / opening_iterations",
-            (2 - report["euler_number"]) // 2, report["euler_number"],
+            (2 - report["euler_number"]) // 2,
+            report["euler_number"],
         )
     if not (report["watertight"] and report["winding_consistent"] and report["volume_mm3"] > 0):
         raise SurfaceError(
@@ -185,9 +187,12 @@ def run_surface(mask: str | Path, stl_out: str | Path, report_out: str | Path, s
     verts, faces, report = bone_surface(mask_array > 0, affine, settings)
     log.info(
         "surface: %d triangles, %.0f mm³ (mask %.0f mm³), min angle %.1f°",
-        report["triangles"], report["volume_mm3"], report["mask_volume_mm3"], report["min_angle_deg"],
+        report["triangles"],
+        report["volume_mm3"],
+        report["mask_volume_mm3"],
+        report["min_angle_deg"],
     )
     with atomic_path(stl_out) as tmp:
         meshio.write(tmp, meshio.Mesh(verts, [("triangle", faces)]), file_format="stl", binary=True)
-    write_text(report_out, json.dumps(report, indent=2, sort_keys=True) + "\n")
+    write_json(report_out, report)
     return report

@@ -14,13 +14,10 @@ from __future__ import annotations
 import os
 from dataclasses import dataclass
 
-import meshio
 import numpy as np
 
 from pipeline.atomic import write_text
-from pipeline.fe.loads import LoadHistory
-from pipeline.fe.model import DENSITY_T_MM3_PER_KG_M3, FEModel
-from pipeline.tetmesh import tet_volumes_mm3
+from pipeline.tetra import tet_volumes_mm3
 
 #: ``ccx`` reads at most 20 characters per field; 13 significant digits fit,
 #: including a sign and a three-digit exponent.
@@ -134,17 +131,21 @@ def check_mesh(points_mm, cells, E_MPa, nu, density_t_mm3) -> None:
         raise DeckError(f"density_t_mm3 <= 0 in {bad.size} elements (first: element {bad[0] + 1})")
     bad = np.flatnonzero(tet_volumes_mm3(points_mm, cells) <= 0)
     if bad.size:
-        raise DeckError(f"{bad.size} inverted or flat tetrahedra (first: element {bad[0] + 1}); "
-                        "Abaqus needs corners 1-2-3 counter-clockwise seen from corner 4")
+        raise DeckError(
+            f"{bad.size} inverted or flat tetrahedra (first: element {bad[0] + 1}); "
+            "Abaqus needs corners 1-2-3 counter-clockwise seen from corner 4"
+        )
     if cells.shape[1] == 10:
         corners = points_mm[cells[:, TET10_EDGES]]
         edge_mm = np.linalg.norm(corners[:, :, 1] - corners[:, :, 0], axis=2)
         offset_mm = np.linalg.norm(points_mm[cells[:, 4:]] - corners.mean(axis=2), axis=2)
         bad = np.flatnonzero(np.any(offset_mm > MIDSIDE_TOLERANCE * edge_mm, axis=1))
         if bad.size:
-            raise DeckError(f"{bad.size} 10-node tets whose midside nodes are not on edges "
-                            "0-1, 1-2, 2-0, 0-3, 1-3, 2-3 in that order (VTK/Abaqus order; gmsh swaps "
-                            f"the last two) (first: element {bad[0] + 1})")
+            raise DeckError(
+                f"{bad.size} 10-node tets whose midside nodes are not on edges "
+                "0-1, 1-2, 2-0, 0-3, 1-3, 2-3 in that order (VTK/Abaqus order; gmsh swaps "
+                f"the last two) (first: element {bad[0] + 1})"
+            )
 
 
 def material_groups(E_MPa, nu, density_t_mm3) -> tuple[np.ndarray, np.ndarray]:
@@ -162,8 +163,17 @@ def material_groups(E_MPa, nu, density_t_mm3) -> tuple[np.ndarray, np.ndarray]:
     return table, group.reshape(-1)
 
 
-def mesh_deck(points_mm, cells, E_MPa, nu, density_t_mm3, *, rayleigh_alpha_per_s: float = 0.0,
-              rayleigh_beta_s: float = 0.0, heading: str = "radius FE mesh") -> str:
+def mesh_deck(
+    points_mm,
+    cells,
+    E_MPa,
+    nu,
+    density_t_mm3,
+    *,
+    rayleigh_alpha_per_s: float = 0.0,
+    rayleigh_beta_s: float = 0.0,
+    heading: str = "radius FE mesh",
+) -> str:
     """Model-definition text: nodes, elements, one material and section per distinct material.
 
     Parameters
@@ -218,30 +228,6 @@ def write_mesh_inp(path: str | os.PathLike, points_mm, cells, E_MPa, nu, density
     write_text(path, mesh_deck(points_mm, cells, E_MPa, nu, density_t_mm3))
 
 
-def write_mesh_inp_from_vtu(vtu_path: str | os.PathLike, inp_path: str | os.PathLike) -> None:
-    """Convert a mesh-stage ``radius.vtu`` / ``radius_tet10.vtu`` to an ``.inp`` with materials.
-
-    Reads the ``tetra`` or ``tetra10`` cells and the cell data ``E_MPa``, ``nu``
-    and ``density_kg_m3`` (× 1e-12 → tonne/mm³, as in the FE stage).
-    """
-    mesh = meshio.read(vtu_path)
-    blocks = [(i, c) for i, c in enumerate(mesh.cells) if c.type in ("tetra", "tetra10")]
-    if len(blocks) != 1:
-        raise DeckError(f"{vtu_path}: expected one tetra or tetra10 cell block, found "
-                        f"{[c.type for c in mesh.cells]}")
-    index, block = blocks[0]
-    data = {}
-    for key in ("E_MPa", "nu", "density_kg_m3"):
-        if key not in mesh.cell_data:
-            raise DeckError(f"{vtu_path}: cell data {key!r} missing")
-        data[key] = np.asarray(mesh.cell_data[key][index], dtype=float)
-    try:
-        write_mesh_inp(inp_path, mesh.points, block.data, data["E_MPa"], data["nu"],
-                       data["density_kg_m3"] * DENSITY_T_MM3_PER_KG_M3)
-    except DeckError as err:
-        raise DeckError(f"{vtu_path}: {err}") from None
-
-
 def _check_load_case(load: LoadCase, analysis: Analysis, n_nodes: int) -> None:
     fixed = np.asarray(load.fixed_nodes)
     if fixed.size == 0:
@@ -263,8 +249,11 @@ def _check_load_case(load: LoadCase, analysis: Analysis, n_nodes: int) -> None:
 
 
 def _fixed_lines(fixed_nodes) -> list[str]:
-    return (["*NSET, NSET=FIXED"] + _id_lines(np.unique(np.asarray(fixed_nodes, dtype=np.int64)) + 1)
-            + ["*BOUNDARY", "FIXED, 1, 3"])
+    return (
+        ["*NSET, NSET=FIXED"]
+        + _id_lines(np.unique(np.asarray(fixed_nodes, dtype=np.int64)) + 1)
+        + ["*BOUNDARY", "FIXED, 1, 3"]
+    )
 
 
 def frequency_deck(points_mm, cells, E_MPa, nu, density_t_mm3, fixed_nodes, n_modes: int) -> str:
@@ -276,8 +265,9 @@ def frequency_deck(points_mm, cells, E_MPa, nu, density_t_mm3, fixed_nodes, n_mo
     """
     if len(fixed_nodes) == 0 or n_modes < 1:
         raise DeckError("a frequency deck needs fixed nodes and n_modes >= 1")
-    lines = [mesh_deck(points_mm, cells, E_MPa, nu, density_t_mm3, heading="radius FE natural frequencies")
-             .rstrip("\n")]
+    lines = [
+        mesh_deck(points_mm, cells, E_MPa, nu, density_t_mm3, heading="radius FE natural frequencies").rstrip("\n")
+    ]
     lines += _fixed_lines(fixed_nodes) + ["*STEP", "*FREQUENCY", str(int(n_modes)), "*END STEP"]
     return "\n".join(lines) + "\n"
 
@@ -312,11 +302,18 @@ def model_deck(points_mm, cells, E_MPa, nu, density_t_mm3, load: LoadCase, analy
     """
     n_nodes = len(points_mm)
     _check_load_case(load, analysis, n_nodes)
-    lines = [mesh_deck(points_mm, cells, E_MPa, nu, density_t_mm3,
-                       rayleigh_alpha_per_s=analysis.rayleigh_alpha_per_s,
-                       rayleigh_beta_s=analysis.rayleigh_beta_s,
-                       heading="radius FE fall model: dynamic step (GRF history), then static step at peak GRF")
-             .rstrip("\n")]
+    lines = [
+        mesh_deck(
+            points_mm,
+            cells,
+            E_MPa,
+            nu,
+            density_t_mm3,
+            rayleigh_alpha_per_s=analysis.rayleigh_alpha_per_s,
+            rayleigh_beta_s=analysis.rayleigh_beta_s,
+            heading="radius FE fall model: dynamic step (GRF history), then static step at peak GRF",
+        ).rstrip("\n")
+    ]
     lines += _fixed_lines(load.fixed_nodes)
     pairs = [f"{_f(t)}, {_f(g)}" for t, g in zip(load.time_s, load.grf_N)]
     lines.append("*AMPLITUDE, NAME=GRF")
@@ -328,54 +325,34 @@ def model_deck(points_mm, cells, E_MPa, nu, density_t_mm3, load: LoadCase, analy
         return [f"{n + 1}, {d + 1}, {_f(force[n, d] * scale)}" for n, d in zip(node, dof)]
 
     def outputs(every: int) -> list[str]:
-        return [f"*NODE PRINT, NSET=NALL, FREQUENCY={every}", "U",
-                f"*NODE PRINT, NSET=FIXED, TOTALS=ONLY, FREQUENCY={every}", "RF",
-                f"*EL PRINT, ELSET=EALL, FREQUENCY={every}", "S",
-                f"*NODE FILE, FREQUENCY={every}", "U", f"*EL FILE, FREQUENCY={every}", "S"]
+        return [
+            f"*NODE PRINT, NSET=NALL, FREQUENCY={every}",
+            "U",
+            f"*NODE PRINT, NSET=FIXED, TOTALS=ONLY, FREQUENCY={every}",
+            "RF",
+            f"*EL PRINT, ELSET=EALL, FREQUENCY={every}",
+            "S",
+            f"*NODE FILE, FREQUENCY={every}",
+            "U",
+            f"*EL FILE, FREQUENCY={every}",
+            "S",
+        ]
 
     end_s = analysis.n_steps * analysis.dt_s
-    lines += [f"*STEP, INC={analysis.n_steps + 1}", "*DYNAMIC, DIRECT, ALPHA=0",
-              f"{_f(analysis.dt_s)}, {_f(end_s)}", "*CLOAD, AMPLITUDE=GRF"] + cload(1.0)
+    lines += [
+        f"*STEP, INC={analysis.n_steps + 1}",
+        "*DYNAMIC, DIRECT, ALPHA=0",
+        f"{_f(analysis.dt_s)}, {_f(end_s)}",
+        "*CLOAD, AMPLITUDE=GRF",
+    ] + cload(1.0)
     lines += outputs(analysis.output_every) + ["*END STEP"]
     lines += ["*STEP", "*STATIC", "1., 1.", "*CLOAD, OP=NEW"] + cload(analysis.static_grf_N)
     lines += outputs(1) + ["*END STEP"]
     return "\n".join(lines) + "\n"
 
 
-def write_model_inp(path: str | os.PathLike, points_mm, cells, E_MPa, nu, density_t_mm3,
-                    load: LoadCase, analysis: Analysis) -> None:
+def write_model_inp(
+    path: str | os.PathLike, points_mm, cells, E_MPa, nu, density_t_mm3, load: LoadCase, analysis: Analysis
+) -> None:
     """Write the full fall model (:func:`model_deck`) to ``path``, atomically."""
     write_text(path, model_deck(points_mm, cells, E_MPa, nu, density_t_mm3, load, analysis))
-
-
-def write_fe_model_inp(path: str | os.PathLike, model: FEModel, history: LoadHistory, *,
-                       rayleigh_alpha_per_s: float = 0.0, rayleigh_beta_s: float = 0.0,
-                       output_every: int = 1) -> None:
-    """Export our solver's model and load history as the ``ccx`` deck of :func:`model_deck`.
-
-    Parameters
-    ----------
-    model : pipeline.fe.model.FEModel
-        Assembled model: its nodes, C3D4/C3D10 cells, materials, fixed DOFs
-        (all three of each fixed node) and unit-GRF load vector are written.
-    history : pipeline.fe.loads.LoadHistory
-        The resampled GRF on the solver's time grid (so ccx sees the same
-        piecewise-linear load at the same instants) and its peak for the static step.
-    rayleigh_alpha_per_s, rayleigh_beta_s : float
-        Rayleigh coefficients of C = αM + βK, 1/s and s.
-    output_every : int
-        Print rate of the dynamic step, increments.
-    """
-    load = LoadCase(fixed_nodes=np.unique(model.fixed // 3), nodal_force_N=model.nodal(model.load_unit_N),
-                    time_s=history.t_s, grf_N=history.force_N)
-    analysis = Analysis(dt_s=history.dt_s, n_steps=len(history.t_s) - 1,
-                        rayleigh_alpha_per_s=rayleigh_alpha_per_s, rayleigh_beta_s=rayleigh_beta_s,
-                        static_grf_N=history.peak_N, output_every=output_every)
-    write_model_inp(path, model.node_coords_mm, model.cells, model.E_MPa, model.nu, model.density_t_mm3,
-                    load, analysis)
-
-
-def write_fe_frequency_inp(path: str | os.PathLike, model: FEModel, n_modes: int) -> None:
-    """Export our solver's model as the ``*FREQUENCY`` deck of :func:`frequency_deck`."""
-    write_text(path, frequency_deck(model.node_coords_mm, model.cells, model.E_MPa, model.nu, model.density_t_mm3,
-                                    np.unique(model.fixed // 3), n_modes))

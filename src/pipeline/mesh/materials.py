@@ -33,6 +33,7 @@ from __future__ import annotations
 
 import json
 import logging
+import os
 import time
 from itertools import product
 from pathlib import Path
@@ -41,16 +42,18 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import meshio  # noqa: E402
 import numpy as np  # noqa: E402
 from scipy import ndimage as ndi  # noqa: E402
 from skfem.quadrature import get_quadrature  # noqa: E402
 from skfem.refdom import RefTet  # noqa: E402
 
-from pipeline.atomic import atomic_path, write_text  # noqa: E402
-from pipeline.calculix_inp import write_mesh_inp_from_vtu  # noqa: E402
-from pipeline.segmentation import mm_to_voxel  # noqa: E402
-from pipeline.tetmesh import read_tet_meshes, tet_volumes_mm3, write_tet_meshes  # noqa: E402
-from pipeline.volume_io import read_volume  # noqa: E402
+from pipeline.calculix.inp import DeckError, write_mesh_inp  # noqa: E402
+from pipeline.ct.volume_io import mm_to_voxel, read_volume  # noqa: E402
+from pipeline.io import save_figure, write_json  # noqa: E402
+from pipeline.mesh.tetmesh import read_tet_meshes, write_tet_meshes  # noqa: E402
+from pipeline.tetra import tet_volumes_mm3  # noqa: E402
+from pipeline.units import DENSITY_T_MM3_PER_KG_M3  # noqa: E402
 
 log = logging.getLogger(__name__)
 
@@ -84,7 +87,9 @@ def density_kg_m3(hu: np.ndarray, law: dict) -> np.ndarray:
 
 def modulus_MPa(density: np.ndarray, law: dict) -> np.ndarray:
     """Young's modulus E = c·(f·ρ/u)^p (MPa); densities ≤ 0 give 0 (then clamped by the caller)."""
-    scaled = np.maximum(law["modulus_density_factor"] * np.asarray(density, float), 0.0) / law["modulus_density_unit_kg_m3"]
+    scaled = (
+        np.maximum(law["modulus_density_factor"] * np.asarray(density, float), 0.0) / law["modulus_density_unit_kg_m3"]
+    )
     return law["modulus_coefficient_MPa"] * scaled ** law["modulus_exponent"]
 
 
@@ -198,6 +203,7 @@ def bin_materials(E_MPa: np.ndarray, density: np.ndarray, n_bins: int) -> dict[s
 
 def material_summary(materials: dict[str, np.ndarray], volumes_mm3: np.ndarray, settings: dict) -> dict:
     """Ranges and volume-weighted percentiles of the element properties, with the law used."""
+
     def stats(values):
         order = np.argsort(values, kind="stable")
         cum = np.cumsum(volumes_mm3[order]) / volumes_mm3.sum()
@@ -247,15 +253,46 @@ def material_figure(path: str | Path, nodes_mm, tets, materials: dict, axes: dic
     ax_long.set_aspect("equal")
     length = float(axes.get("length_mm", s.max()))
     for col, fraction in enumerate((0.15, 0.5, 0.85)):
-        ax = fig.add_subplot(grid[2, 2 * col: 2 * col + 2])
+        ax = fig.add_subplot(grid[2, 2 * col : 2 * col + 2])
         near = np.abs(s - fraction * length) < edge_mm
         ax.scatter(t[near], d[near], **{**style, "c": e[near]})
-        ax.set(title=f"cross-section, {100 * fraction:.0f} % of length", xlabel="second axis (mm)", ylabel="third axis (mm)")
+        ax.set(
+            title=f"cross-section, {100 * fraction:.0f} % of length",
+            xlabel="second axis (mm)",
+            ylabel="third axis (mm)",
+        )
         ax.set_aspect("equal")
     fig.colorbar(sc, ax=fig.axes, label="E (MPa)", shrink=0.6)
-    with atomic_path(path) as tmp:
-        fig.savefig(tmp, dpi=120, metadata={"Software": None})
-    plt.close(fig)
+    save_figure(fig, path)
+
+
+def write_mesh_inp_from_vtu(vtu_path: str | os.PathLike, inp_path: str | os.PathLike) -> None:
+    """Convert a mesh-stage ``radius.vtu`` / ``radius_tet10.vtu`` to an ``.inp`` with materials.
+
+    Reads the ``tetra`` or ``tetra10`` cells and the cell data ``E_MPa``, ``nu``
+    and ``density_kg_m3`` (× 1e-12 → tonne/mm³, as in the FE stage).
+    """
+    mesh = meshio.read(vtu_path)
+    blocks = [(i, c) for i, c in enumerate(mesh.cells) if c.type in ("tetra", "tetra10")]
+    if len(blocks) != 1:
+        raise DeckError(f"{vtu_path}: expected one tetra or tetra10 cell block, found {[c.type for c in mesh.cells]}")
+    index, block = blocks[0]
+    data = {}
+    for key in ("E_MPa", "nu", "density_kg_m3"):
+        if key not in mesh.cell_data:
+            raise DeckError(f"{vtu_path}: cell data {key!r} missing")
+        data[key] = np.asarray(mesh.cell_data[key][index], dtype=float)
+    try:
+        write_mesh_inp(
+            inp_path,
+            mesh.points,
+            block.data,
+            data["E_MPa"],
+            data["nu"],
+            data["density_kg_m3"] * DENSITY_T_MM3_PER_KG_M3,
+        )
+    except DeckError as err:
+        raise DeckError(f"{vtu_path}: {err}") from None
 
 
 def run_materials(
@@ -275,7 +312,7 @@ def run_materials(
     Parameters
     ----------
     tet4, tet10 : path
-        Geometry-only meshes from :func:`pipeline.tetmesh.run_volume_mesh`.
+        Geometry-only meshes from :func:`pipeline.mesh.tetmesh.run_volume_mesh`.
     volume : path
         HU volume (NRRD).
     axes : path
@@ -289,15 +326,25 @@ def run_materials(
     started = time.perf_counter()
     materials = element_materials(hu, affine, corners, mesh.tet4, settings)
     elapsed_s = time.perf_counter() - started
-    log.info("mapped HU onto %d elements in %.2f s (%.0f elements/s)", len(mesh.tet4), elapsed_s, len(mesh.tet4) / max(elapsed_s, 1e-9))
+    log.info(
+        "mapped HU onto %d elements in %.2f s (%.0f elements/s)",
+        len(mesh.tet4),
+        elapsed_s,
+        len(mesh.tet4) / max(elapsed_s, 1e-9),
+    )
     summary = material_summary(materials, tet_volumes_mm3(corners, mesh.tet4), settings)
     log.info(
         "materials (%s, %s): E %.0f–%.0f MPa (p1 %.0f, p99 %.0f), %d distinct",
-        settings["law"], settings["mode"], summary["E_MPa"]["min"], summary["E_MPa"]["max"],
-        summary["E_MPa"]["p1"], summary["E_MPa"]["p99"], summary["materials"],
+        settings["law"],
+        settings["mode"],
+        summary["E_MPa"]["min"],
+        summary["E_MPa"]["max"],
+        summary["E_MPa"]["p1"],
+        summary["E_MPa"]["p99"],
+        summary["materials"],
     )
     write_tet_meshes(mesh, vtu_out, vtu10_out, cell_data=materials)
     write_mesh_inp_from_vtu(vtu_out, inp_out)
     material_figure(figure_out, corners, mesh.tet4, materials, json.loads(Path(axes).read_text()))
-    write_text(summary_out, json.dumps(summary, indent=2, sort_keys=True) + "\n")
+    write_json(summary_out, summary)
     return summary

@@ -1,4 +1,4 @@
-"""Run CalculiX ``ccx`` on a deck and read its ``.dat`` results back as numpy arrays."""
+"""Run CalculiX ``ccx`` on a deck and read its ``.dat`` results back as numpy arrays (tests and benchmarks only)."""
 
 from __future__ import annotations
 
@@ -14,11 +14,11 @@ from pathlib import Path
 import numpy as np
 
 from pipeline.atomic import atomic_path
-from pipeline.fe import strain_stress
 
 #: ``ccx`` prints e.g. ``displacements (vx,vy,vz) for set NALL and time  0.1000000E-04``.
-HEADER = re.compile(r"^ *(?P<name>[a-z][a-z .]*?) \((?P<cols>[^)]*)\) for set (?P<set>\S+) and time +(?P<time>\S+)",
-                    re.MULTILINE)
+HEADER = re.compile(
+    r"^ *(?P<name>[a-z][a-z .]*?) \((?P<cols>[^)]*)\) for set (?P<set>\S+) and time +(?P<time>\S+)", re.MULTILINE
+)
 #: The table body: after the header line and blank line(s), every line up to the next blank line.
 BODY = re.compile(r"[ \t]*\n(?:[ \t]*\n)*(?P<body>.*?)(?:\n[ \t]*\n|\Z)", re.DOTALL)
 EIGEN_HEADER = "E I G E N V A L U E   O U T P U T"
@@ -111,8 +111,9 @@ def natural_frequencies_Hz(path: str | os.PathLike) -> np.ndarray:
     return _numbers(" ".join(r[3] for r in table))
 
 
-def nodal_history(blocks: list[DatBlock], name: str = "displacements", set_name: str = "NALL",
-                  n_nodes: int | None = None) -> tuple[np.ndarray, np.ndarray]:
+def nodal_history(
+    blocks: list[DatBlock], name: str = "displacements", set_name: str = "NALL", n_nodes: int | None = None
+) -> tuple[np.ndarray, np.ndarray]:
     """Stack a nodal table over time.
 
     Returns
@@ -132,8 +133,9 @@ def nodal_history(blocks: list[DatBlock], name: str = "displacements", set_name:
     return np.array([b.time_s for b in chosen]), out
 
 
-def element_history(blocks: list[DatBlock], n_elements: int, name: str = "stresses",
-                    set_name: str = "EALL") -> tuple[np.ndarray, np.ndarray]:
+def element_history(
+    blocks: list[DatBlock], n_elements: int, name: str = "stresses", set_name: str = "EALL"
+) -> tuple[np.ndarray, np.ndarray]:
     """Stack an integration-point table over time.
 
     Returns
@@ -163,23 +165,6 @@ def ccx_to_fe_order(stress_MPa: np.ndarray) -> np.ndarray:
     return np.asarray(stress_MPa, dtype=float)[..., CCX_TO_FE_ORDER]
 
 
-def von_mises_MPa(stress_MPa: np.ndarray) -> np.ndarray:
-    """Von Mises stress (MPa) of ccx stress components, shape (..., 6) → (...).
-
-    Uses :func:`pipeline.fe.strain_stress.von_mises_MPa` so that our solver and
-    ccx are post-processed by the same formula.
-
-    Examples
-    --------
-    >>> import numpy as np
-    >>> float(von_mises_MPa(np.array([100.0, 0, 0, 0, 0, 0])))
-    100.0
-    >>> round(float(von_mises_MPa(np.array([0, 0, 0, 10.0, 0, 0]))), 6)  # pure shear: √3 τ
-    17.320508
-    """
-    return strain_stress.von_mises_MPa(ccx_to_fe_order(stress_MPa))
-
-
 @dataclass
 class CcxRun:
     """What :func:`run_ccx` returns.
@@ -202,8 +187,13 @@ class CcxRun:
     output: str
 
 
-def run_ccx(inp_path: str | os.PathLike, *, threads: int = 1, timeout_s: float | None = None,
-            keep_dir: str | os.PathLike | None = None) -> CcxRun:
+def run_ccx(
+    inp_path: str | os.PathLike,
+    *,
+    threads: int = 1,
+    timeout_s: float | None = None,
+    keep_dir: str | os.PathLike | None = None,
+) -> CcxRun:
     """Run ``ccx -i job`` on a copy of ``inp_path`` in a temporary directory and parse ``job.dat``.
 
     Parameters
@@ -228,19 +218,26 @@ def run_ccx(inp_path: str | os.PathLike, *, threads: int = 1, timeout_s: float |
     """
     exe = shutil.which("ccx")
     if exe is None:
-        raise CcxNotFoundError(f"ccx (CalculiX) not found on PATH, needed to run {inp_path}: "
-                               "install it, e.g. apt-get install calculix-ccx")
+        raise CcxNotFoundError(
+            f"ccx (CalculiX) not found on PATH, needed to run {inp_path}: install it, e.g. apt-get install calculix-ccx"
+        )
     inp_path = Path(inp_path)
     if not inp_path.is_file():
         raise FileNotFoundError(f"{inp_path}: deck not found")
-    env = {**os.environ, "OMP_NUM_THREADS": str(threads), "CCX_NPROC_STIFFNESS": str(threads),
-           "CCX_NPROC_EQUATION_SOLVER": str(threads), "CCX_NPROC_RESULTS": str(threads)}
+    env = {
+        **os.environ,
+        "OMP_NUM_THREADS": str(threads),
+        "CCX_NPROC_STIFFNESS": str(threads),
+        "CCX_NPROC_EQUATION_SOLVER": str(threads),
+        "CCX_NPROC_RESULTS": str(threads),
+    }
     with tempfile.TemporaryDirectory(prefix="ccx-") as work:
         shutil.copyfile(inp_path, Path(work) / "job.inp")
         start = time.perf_counter()
         try:
-            proc = subprocess.run([exe, "-i", "job"], cwd=work, env=env, capture_output=True, text=True,
-                                  timeout=timeout_s)
+            proc = subprocess.run(
+                [exe, "-i", "job"], cwd=work, env=env, capture_output=True, text=True, timeout=timeout_s
+            )
         except subprocess.TimeoutExpired as err:
             raise CcxError(f"ccx on {inp_path} did not finish within {timeout_s} s") from err
         wall_s = time.perf_counter() - start
