@@ -18,15 +18,27 @@ from pathlib import Path
 PACKAGE = "pipeline"
 
 
+def _package_root() -> Path:
+    spec = importlib.util.find_spec(PACKAGE)
+    if spec is None or not spec.submodule_search_locations:
+        raise ModuleNotFoundError(f"code_version: package {PACKAGE!r} not found")
+    return Path(next(iter(spec.submodule_search_locations)))
+
+
 def _module_file(name: str) -> Path | None:
-    """Source file of a ``pipeline`` module or package, or None if ``name`` is not a module."""
-    try:
-        spec = importlib.util.find_spec(name)
-    except (ImportError, ValueError):
+    """Source file of a ``pipeline`` module or package, or None if ``name`` is not a module.
+
+    Found on disk from the package's folder, without importing anything: importing a module to locate
+    it would load numpy, scipy and matplotlib on every Snakemake start.
+    """
+    parts = name.split(".")
+    if parts[0] != PACKAGE:
         return None
-    if spec is None or spec.origin is None or not spec.origin.endswith(".py"):
-        return None
-    return Path(spec.origin)
+    base = _package_root().joinpath(*parts[1:])
+    for candidate in (base / "__init__.py", base.with_suffix(".py")):
+        if candidate.is_file():
+            return candidate
+    return None
 
 
 def _imports(source: str, module: str | None) -> set[str]:
