@@ -22,11 +22,21 @@ properties:
     enum: [table, self_consistent]
     default: table
   subject:
-    description: Body parameters of §4.1 (GrabCAD model) and θ20 of §4.2.
+    description: >
+      Body parameters of §4.1 (GrabCAD model) and θ20 of §4.2. Or a person: height_m,
+      mass_kg and sex (all three) give a1_m … I_kg_m2 by de Leva (1996), docs/fall.md;
+      those ten keys must then keep their defaults.
     type: object
     additionalProperties: false
     default: {}
+    dependentRequired:
+      height_m: [mass_kg, sex]
+      mass_kg: [height_m, sex]
+      sex: [height_m, mass_kg]
     properties:
+      height_m: {type: number, minimum: 1.0, maximum: 2.3, description: "stature, for de Leva (1996) body parameters [m]; absent: the §4.1 parameters"}
+      mass_kg: {type: number, minimum: 20, maximum: 250, description: "body mass, for de Leva (1996) body parameters [kg]"}
+      sex: {type: string, enum: [male, female], description: "de Leva (1996) table of this sex"}
       a1_m: {type: number, exclusiveMinimum: 0, default: 1.01, description: "ankle to centre of gravity of body 1 [m]"}
       a2_m: {type: number, exclusiveMinimum: 0, default: 0.22, description: "shoulder to centre of gravity of the arms [m]"}
       l1_m: {type: number, exclusiveMinimum: 0, default: 1.4, description: "ankle to shoulder [m]"}

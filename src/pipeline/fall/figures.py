@@ -17,7 +17,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from pipeline.fall.scenarios import FIGURE_FILES, grid_scenario_name  # noqa: E402
+from pipeline.fall.scenarios import FIGURE_FILES, grid_scenario_name, subject_parameters  # noqa: E402
 from pipeline.io import save_figure  # noqa: E402
 
 PAPER_V0_M_S = 1.5
@@ -125,7 +125,7 @@ def make_figures(
     grf_csvs : dict
         Scenario name → ``grf.csv`` path.
     subject : dict
-        The ``fall.subject`` block (segment lengths for the stick figure).
+        The ``fall.subject`` block (segment lengths for the stick figure; a person's through de Leva 1996).
     fracture_threshold_per_hand_N : float
         Drawn as a dashed line [N].
     out_dir : path
@@ -156,7 +156,8 @@ def make_figures(
     fig.tight_layout()
     save_figure(fig, paths["fig6"])
 
-    save_figure(stick_figure(grf[name], subject["l1_m"], subject["l2_m"]), paths["fig7"])
+    body = subject_parameters(subject)
+    save_figure(stick_figure(grf[name], body["l1_m"], body["l2_m"]), paths["fig7"])
 
     rows = summary[np.isclose(summary["v0_m_s"], v0)].sort_values("phi_arm_deg")
     save_figure(

@@ -15,7 +15,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from pipeline.config import SCHEMA_PATH, ConfigError, validate_config
+from pipeline.config import SCHEMA_PATH, ConfigError, load_schema, validate_config
+from pipeline.fall.anthropometry import body_parameters
 
 GRF_COLUMNS = ["t_s", "theta1_deg", "theta2_deg", "hand_y_m", "hand_vy_m_s", "grf_total_N", "grf_per_hand_N"]
 PEAK_COLUMNS = [
@@ -57,6 +58,37 @@ def fall_config(block: dict | None = None) -> dict:
         return validate_config(block or {}, schema_path=FALL_SCHEMA_PATH)
     except ConfigError as err:
         raise ConfigError(str(err).replace("config key ", "config key fall.", 1)) from None
+
+
+#: Keys of ``fall.subject`` that de Leva (1996) derives from height_m, mass_kg and sex.
+ANTHROPOMETRIC_KEYS = ("a1_m", "a2_m", "l1_m", "l2_m", "r_m", "m1_kg", "m2_kg", "I1_kg_m2", "I2_kg_m2", "I_kg_m2")
+PERSON_KEYS = ("height_m", "mass_kg", "sex")
+
+
+def subject_parameters(subject: dict) -> dict:
+    """The body parameters of a validated ``fall.subject`` block (the keys of :class:`pipeline.fall.model.Subject`).
+
+    The block as it is, or, when it describes a person (``height_m``, ``mass_kg``,
+    ``sex``), a1_m … I_kg_m2 from :func:`pipeline.fall.anthropometry.body_parameters`
+    with the block's ``theta20_deg`` and ``g_m_s2``.
+
+    Raises
+    ------
+    ConfigError
+        A person's block also sets one of the ten derived keys to a value other
+        than its default (``config key fall.subject.<key>: ...``).
+    """
+    if "height_m" not in subject:
+        return dict(subject)
+    defaults = load_schema(FALL_SCHEMA_PATH)["properties"]["subject"]["properties"]
+    for key in ANTHROPOMETRIC_KEYS:
+        if subject[key] != defaults[key]["default"]:
+            raise ConfigError(
+                f"config key fall.subject.{key}: {subject[key]!r} cannot be combined with height_m, mass_kg and sex "
+                "(de Leva 1996 derives it); remove one or the other"
+            )
+    rest = {key: value for key, value in subject.items() if key not in PERSON_KEYS + ANTHROPOMETRIC_KEYS}
+    return {**rest, **body_parameters(subject["height_m"], subject["mass_kg"], subject["sex"])}
 
 
 def theta2max_deg(phi_arm_deg: float, l1_m: float, l2_m: float) -> float:
@@ -117,7 +149,8 @@ def scenarios_from_config(fall: dict) -> list[Scenario]:
         neither of ``phi_arm_deg``/``theta2_const_deg``, only one of
         ``T_s``/``lambda_1_s``, or (mode ``table``) a v0 is not in ``fall.table2``.
     """
-    l1_m, l2_m = fall["subject"]["l1_m"], fall["subject"]["l2_m"]
+    body = subject_parameters(fall["subject"])
+    l1_m, l2_m = body["l1_m"], body["l2_m"]
     table_mode = fall["mode"] == "table"
 
     def swing(name, v0, phi, theta1_0_deg, theta1_dot, timing):

@@ -27,6 +27,7 @@ from pipeline.fall.scenarios import (
     Scenario,
     grid_scenario_name,
     scenarios_from_config,
+    subject_parameters,
     theta2max_deg,
 )
 from pipeline.io import write_csv
@@ -37,8 +38,8 @@ _T_BRACKET_LOW_S = 0.01
 
 
 def subject_from_config(subject: dict) -> Subject:
-    """:class:`Subject` from the ``fall.subject`` block."""
-    return Subject(**subject)
+    """:class:`Subject` from the ``fall.subject`` block (a person's block through de Leva 1996)."""
+    return Subject(**subject_parameters(subject))
 
 
 def solver_from_config(solver: dict) -> Solver:
