@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import logging
+import re
 import sys
 import time
 from pathlib import Path
@@ -38,8 +39,36 @@ def run_logged(snakemake, func, **kwargs):
     try:
         return func(**kwargs)
     except (ValueError, FileNotFoundError, RuntimeError) as err:
-        log.error("%s: %s", snakemake.rule, err)
-        sys.exit(f"error in rule {snakemake.rule}: {err}")
+        dataset = getattr(getattr(snakemake, "wildcards", None), "dataset", None)
+        entry = (getattr(snakemake, "config", None) or {}).get("datasets", {}).get(dataset) if dataset else None
+        message = name_dataset_overrides(str(err), dataset, entry)
+        log.error("%s: %s", snakemake.rule, message)
+        sys.exit(f"error in rule {snakemake.rule}: {message}")
+
+
+def name_dataset_overrides(message: str, dataset: str | None, entry: dict | None, block: str = "segmentation") -> str:
+    """Name the keys a dataset sets itself as ``datasets.<dataset>.<key>`` in an error message.
+
+    The library names the keys of the stage block it was given (``segmentation.seed_mm``); when the
+    dataset's own entry set that key (a per-dataset override, not null), the user must edit the dataset
+    entry, so the message says so. Keys the dataset leaves to the block keep the block's name.
+
+    Examples
+    --------
+    >>> name_dataset_overrides(
+    ...     "config key segmentation.seed_mm: not inside any bone (above segmentation.threshold_hu)",
+    ...     "forearm_01",
+    ...     {"seed_mm": [1.0, 2.0, 3.0], "threshold_hu": 250, "roi_mm": None},
+    ... )
+    'config key datasets.forearm_01.seed_mm: not inside any bone (above datasets.forearm_01.threshold_hu)'
+    >>> name_dataset_overrides("config key segmentation.roi_mm: empty", "phantom", {"roi_mm": None})
+    'config key segmentation.roi_mm: empty'
+    """
+    for key, value in (entry or {}).items():
+        if value is not None:
+            pattern = rf"(?<![\w.]){re.escape(block)}\.{re.escape(key)}(?!\w)"
+            message = re.sub(pattern, f"datasets.{dataset}.{key}", message)
+    return message
 
 
 class Progress:
