@@ -281,10 +281,10 @@ def run_volume_mesh(
     vertices, faces = read_surface(surface)
     started = time.perf_counter()
     log.info(
-        "meshing %d surface triangles with gmsh %s, target %d tets",
+        "meshing %d surface triangles with gmsh %s, target %s",
         len(faces),
         settings["algorithm"],
-        settings["target_elements"],
+        f"{settings['target_elements']} tets" if settings["target_elements"] else "none (what the surface gives)",
     )
     mesh = tetrahedralize(
         vertices,
