@@ -27,6 +27,7 @@ include: "workflow/rules/ct.smk"
 include: "workflow/rules/mesh.smk"
 include: "workflow/rules/fe.smk"
 include: "workflow/rules/report.smk"
+include: "workflow/rules/clean.smk"
 
 
 rule all:

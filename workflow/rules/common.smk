@@ -6,6 +6,7 @@ import sys
 from pipeline.fall.scenarios import FIGURE_FILES, scenario_names
 from pipeline.fe.cases import fe_case_scenarios
 from pipeline.codeversion import script_code_version
+from pipeline.clean import stale_outputs
 from pipeline.mesh.segmentation import with_dataset_overrides
 
 
@@ -90,6 +91,37 @@ def fe_case_mem_mb():
     if elements is None:  # "what the surface gives": no estimate before meshing
         return 8000
     return int(1000 + 0.08 * elements)
+
+
+# ---- Outputs of an earlier config (clean.smk) ----
+
+
+def current_outputs():
+    """What the config asks for, by the names that become folders (pipeline.clean.stale_outputs)."""
+    return {
+        "fall_scenarios": FALL_SCENARIOS,
+        "datasets": DATASETS,
+        "phantom_datasets": PHANTOM_DATASETS,
+        "fe_cases": list(FE_CASES),
+    }
+
+
+def current_outputs_json():
+    return json.dumps(current_outputs(), sort_keys=True)
+
+
+def warn_stale_outputs():
+    """One line on stderr when results/ still holds scenarios, cases or datasets the config no longer has."""
+    stale = stale_outputs(".", **current_outputs())
+    if stale:
+        print(
+            f"note: {len(stale)} output folder(s)/file(s) of scenarios, FE cases or datasets that the config "
+            f"no longer asks for (e.g. {stale[0].as_posix()}); `snakemake clean_stale` removes them",
+            file=sys.stderr,
+        )
+
+
+warn_stale_outputs()
 
 
 # ---- Targets of `rule all` (called after every stage file is included) ----
