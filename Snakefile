@@ -18,7 +18,9 @@ report: "workflow/report/workflow.rst"
 try:
     config.update(validate_config(config))
 except ConfigError as err:
-    sys.exit(f"{workflow.overwrite_configfiles or 'config/config.yaml'}: {err}")
+    # the config file(s) given with --configfile, by name (not a list of PosixPath), else the default
+    sources = ", ".join(str(path) for path in workflow.overwrite_configfiles)
+    sys.exit(f"{sources or 'config/config.yaml'}: {err}")
 
 
 include: "workflow/rules/common.smk"

@@ -23,3 +23,60 @@ def test_default_filling_is_idempotent():
 def test_unknown_top_level_key_is_named():
     with pytest.raises(ConfigError, match=r"^config key fal \(unknown key\)"):
         validate_config({"fal": {}})
+
+
+@pytest.mark.parametrize(
+    "text,key",
+    [
+        ("ct: {spacing_tolerance_mm: .nan}", r"ct\.spacing_tolerance_mm: nan"),  # NaN passes every min/max test
+        ("ct: {blank_contrast_hu: .inf}", r"ct\.blank_contrast_hu: inf"),
+        ("ct: {plausible_hu_range: [-.inf, 3000]}", r"ct\.plausible_hu_range\.0: -inf"),
+        ("datasets: {x: {dicom_dir: /ct, seed_mm: [0, .NaN, 0]}}", r"datasets\.x\.seed_mm\.1: nan"),
+        ("datasets: {x: {dicom_dir: /ct, threshold_hu: .nan}}", r"datasets\.x\.threshold_hu: nan"),
+        ("fall: {fracture_threshold_per_hand_N: .nan}", r"fall\.fracture_threshold_per_hand_N: nan"),
+    ],
+)
+def test_nan_and_infinity_are_refused_wherever_they_are(text, key):
+    with pytest.raises(ConfigError, match=rf"^config key {key} is not a finite number$"):
+        validate_config(yaml.safe_load(text))
+
+
+@pytest.mark.parametrize(
+    "entry,given",
+    [
+        ({"dicom_dir": "/ct", "phantom": {"seed": 1}}, "phantom and dicom_dir given"),
+        ({"series_uid": "1.2"}, "none given"),
+    ],
+)
+def test_a_dataset_is_a_phantom_or_a_dicom_dir(entry, given):
+    with pytest.raises(ConfigError) as info:
+        validate_config({"datasets": {"x": entry}})
+    assert str(info.value) == f"config key datasets.x: give exactly one of phantom, dicom_dir ({given})"
+
+
+@pytest.mark.parametrize(
+    "ct,message",
+    [
+        ({"plausible_hu_range": [500, 3000]}, r"ct\.plausible_hu_range\.0: 500 is greater than the maximum of 0"),
+        ({"plausible_hu_range": [-1000]}, r"ct\.plausible_hu_range: \[-1000\] is too short"),
+        ({"max_volume_mb": 0}, r"ct\.max_volume_mb: 0 is less than or equal to the minimum of 0"),
+        ({"max_blanked_fraction": 1.5}, r"ct\.max_blanked_fraction: 1\.5 is greater than the maximum of 1"),
+    ],
+)
+def test_ingest_limits(ct, message):
+    with pytest.raises(ConfigError, match=rf"^config key {message}$"):
+        validate_config({"ct": ct})
+
+
+def test_the_workflow_names_the_config_file_of_a_bad_value(tmp_path):
+    """Snakemake stops before any job with one line: the --configfile by name, then the key."""
+    from workflow_utils import make_workdir, run_snakemake
+
+    work = make_workdir(tmp_path)
+    bad = work / "config" / "forearm.yaml"
+    bad.write_text("datasets: {x: {dicom_dir: /ct, phantom: {seed: 1}}}\n")
+    proc = run_snakemake(work, "-n", "--configfile", "config/forearm.yaml", check=False)
+    assert proc.returncode != 0
+    line = f"{bad}: config key datasets.x: give exactly one of phantom, dicom_dir (phantom and dicom_dir given)"
+    assert line in proc.stderr.splitlines() and "PosixPath" not in proc.stderr
+    assert not (work / "results").exists()

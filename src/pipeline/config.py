@@ -9,6 +9,7 @@ and reports the first problem as one line naming the config key.
 from __future__ import annotations
 
 import copy
+import math
 from pathlib import Path
 from typing import Any
 
@@ -66,6 +67,37 @@ def _fill_defaults(schema: dict, instance: Any) -> None:
         _fill_defaults(sub, instance)
 
 
+def _non_finite(instance: Any, path: tuple = ()) -> tuple[tuple, float] | None:
+    """The first NaN or infinite number in a config (YAML ``.nan``/``.inf``) and its key path, else None.
+
+    JSON Schema's ``minimum``/``maximum`` comparisons are all false for NaN, so
+    the schema alone would let ``.nan`` through for any number.
+    """
+    if isinstance(instance, float) and not math.isfinite(instance):
+        return path, instance
+    items = (
+        instance.items() if isinstance(instance, dict) else enumerate(instance) if isinstance(instance, list) else ()
+    )
+    for key, value in items:
+        found = _non_finite(value, (*path, key))
+        if found:
+            return found
+    return None
+
+
+def _alternatives_message(error: jsonschema.ValidationError) -> str | None:
+    """``exactly one of a, b`` for a ``oneOf`` of required keys (instead of a dump of the whole entry)."""
+    if error.validator != "oneOf" or not isinstance(error.instance, dict):
+        return None
+    branches = [branch.get("required") for branch in error.validator_value]
+    if not all(isinstance(keys, list) and len(keys) == 1 for keys in branches):
+        return None
+    names = [keys[0] for keys in branches]
+    present = [name for name in names if name in error.instance]
+    given = f"{' and '.join(present)} given" if present else "none given"
+    return f"give exactly one of {', '.join(names)} ({given})"
+
+
 def _key_path(error: jsonschema.ValidationError) -> str:
     parts = [str(p) for p in error.absolute_path]
     if error.validator == "additionalProperties" and isinstance(error.instance, dict):
@@ -83,7 +115,8 @@ def validate_config(config: dict, schema_path: str | Path = SCHEMA_PATH) -> dict
     Raises
     ------
     ConfigError
-        One line: ``config key <dotted.path>: <what is wrong>``.
+        One line: ``config key <dotted.path>: <what is wrong>``; NaN and
+        infinite numbers are refused wherever they are.
 
     Examples
     --------
@@ -97,9 +130,13 @@ def validate_config(config: dict, schema_path: str | Path = SCHEMA_PATH) -> dict
         if "default" not in block_schema:
             filled.setdefault(block, {})  # an omitted stage block still gets its keys' defaults
     _fill_defaults(schema, filled)
+    non_finite = _non_finite(filled)
+    if non_finite:
+        path, value = non_finite
+        raise ConfigError(f"config key {'.'.join(map(str, path))}: {value} is not a finite number")
     validator = jsonschema.Draft202012Validator(schema)
     errors = sorted(validator.iter_errors(filled), key=lambda e: (list(e.absolute_path), e.message))
     if errors:
         error = min(errors, key=lambda e: len(list(e.absolute_path)) * -1)
-        raise ConfigError(f"config key {_key_path(error)}: {error.message}")
+        raise ConfigError(f"config key {_key_path(error)}: {_alternatives_message(error) or error.message}")
     return filled
