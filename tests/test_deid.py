@@ -8,15 +8,20 @@ running their own targets.
 
 import gzip
 import json
+import shutil
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 import pydicom
 import pytest
+from pydicom.dataelem import RawDataElement
+from pydicom.tag import Tag
 from workflow_utils import make_workdir, run_snakemake
 
 from pipeline.ct.phantom import synthetic_patient_tags, write_phantom_dataset
 from pipeline.ct.volume_io import read_volume
+from pipeline.logs import run_logged
 
 SEED = 7
 DATASET = "deid_phantom"
@@ -94,12 +99,20 @@ def files_containing(root: Path, values: set[bytes]) -> dict[str, list[str]]:
     return found
 
 
+# PACS exports name folders after the patient: these names must not reach results/, logs/ or .snakemake/
+USER_FOLDER = "SYNTHETIC-DOE_JANE_PID0007"
+BAD_DATASET, BAD_FOLDER = "bad_ct", "SYNTHETIC-ROE_RICHARD_PID0008"
+
+
 @pytest.fixture(scope="module")
 def workflow_run(tmp_path_factory):
-    """The phantom dataset plus a user dataset (an RLE series in descending order) in one workflow run."""
+    """The phantom dataset plus a user dataset (an RLE series in descending order) in one workflow run.
+
+    The config also holds a user dataset with a malformed slice; :func:`failed_run` asks for it.
+    """
     root = tmp_path_factory.mktemp("deid")
     write_phantom_dataset(
-        root / "user_ct",
+        root / USER_FOLDER,
         root / "user_truth.nrrd",
         seed=SEED,
         transfer_syntax="rle_lossless",
@@ -109,12 +122,26 @@ def workflow_run(tmp_path_factory):
         slice_mm=3.0,
         fov_mm=60,
     )
-    datasets = {DATASET: {"phantom": {"seed": SEED}}, USER_DATASET: {"dicom_dir": str(root / "user_ct")}}
+    shutil.copytree(root / USER_FOLDER, root / BAD_FOLDER)
+    bad_slice = pydicom.dcmread(root / BAD_FOLDER / "CT0003.dcm")
+    tag = Tag("RescaleSlope")  # stored verbatim, as a broken exporter writes it (pydicom refuses to set it)
+    bad_slice._dict[tag] = RawDataElement(tag, "DS", 4, b"abc ", 0, False, True)
+    bad_slice.save_as(root / BAD_FOLDER / "CT0003.dcm")
+    datasets = {
+        DATASET: {"phantom": {"seed": SEED}},
+        USER_DATASET: {"dicom_dir": str(root / USER_FOLDER)},
+        BAD_DATASET: {"dicom_dir": str(root / BAD_FOLDER)},
+    }
     work = make_workdir(root, replace={"datasets": datasets})
-    run_snakemake(
-        work, *[f"results/{name}/ct/{leaf}" for name in datasets for leaf in ("volume.nrrd", "metadata.json")]
-    )
+    good = [name for name in datasets if name != BAD_DATASET]
+    run_snakemake(work, *[f"results/{name}/ct/{leaf}" for name in good for leaf in ("volume.nrrd", "metadata.json")])
     return work
+
+
+@pytest.fixture(scope="module")
+def failed_run(workflow_run):
+    """Ingest of the dataset whose slice CT0003.dcm has RescaleSlope 'abc'."""
+    return run_snakemake(workflow_run, f"results/{BAD_DATASET}/ct/metadata.json", check=False)
 
 
 def test_phantom_series_carries_the_fake_identifiers(workflow_run):
@@ -128,7 +155,7 @@ def test_phantom_series_carries_the_fake_identifiers(workflow_run):
 
 def test_no_identifier_reaches_results(workflow_run):
     values = identifying_values(workflow_run / "resources" / "phantom" / DATASET / "dicom", SEED) | identifying_values(
-        workflow_run.parent / "user_ct", SEED
+        workflow_run.parent / USER_FOLDER, SEED
     )
     results = workflow_run / "results"
     written = sorted(p.relative_to(results).as_posix() for p in results.rglob("*") if p.is_file())
@@ -173,3 +200,70 @@ def test_changing_the_ct_block_reruns_ingest_only(workflow_run):
         config_path.write_text(original)
     assert "ct_ingest" in dry and "ct_phantom" not in dry
     assert all(f"results/{name}/ct/volume.nrrd" in dry for name in (DATASET, USER_DATASET))
+
+
+def test_a_bad_slice_fails_with_one_line_naming_dataset_file_and_tag(workflow_run, failed_run):
+    assert failed_run.returncode != 0
+    line = f"dataset {BAD_DATASET}: file CT0003.dcm: RescaleSlope (0028,1053) is 'abc': not a decimal number"
+    log = (workflow_run / "logs" / BAD_DATASET / "ct_ingest.log").read_text()
+    assert log.count("\n") == 1 and log.endswith(f"ERROR pipeline: ct_ingest: {line}\n")
+    assert f"error in rule ct_ingest: {line}" in failed_run.stderr
+    assert not [p for p in (workflow_run / "results" / BAD_DATASET).rglob("*") if p.is_file()]
+
+
+def test_no_patient_named_folder_reaches_results_logs_or_snakemake_metadata(workflow_run, failed_run):
+    """The dicom_dir paths are in the config only: logs name files relative to them, Snakemake never sees them."""
+    folders = {USER_FOLDER.encode(), BAD_FOLDER.encode()}
+    for tree in ("results", "logs", ".snakemake"):
+        assert files_containing(workflow_run / tree, folders) == {}, tree
+    assert list((workflow_run / ".snakemake" / "metadata").iterdir())  # Snakemake did record these jobs
+    for stream in (failed_run.stdout, failed_run.stderr):
+        assert USER_FOLDER not in stream and BAD_FOLDER not in stream
+
+
+def test_changing_a_user_dicom_file_reruns_its_ingest(workflow_run):
+    """Without the folder as an input, the fingerprint param is what notices a changed series."""
+    target = f"results/{USER_DATASET}/ct/metadata.json"
+    assert "Nothing to be done" in run_snakemake(workflow_run, "-n", target).stdout
+    path = workflow_run.parent / USER_FOLDER / "CT0002.dcm"
+    data = path.read_bytes()
+    path.write_bytes(data + b"\0\0")
+    try:
+        dry = run_snakemake(workflow_run, "-n", target).stdout
+    finally:
+        path.write_bytes(data)
+    assert "ct_ingest" in dry and "params" in dry.lower()
+
+
+def _fake_snakemake(log_file):
+    return SimpleNamespace(log=[str(log_file)], rule="ct_ingest", wildcards=SimpleNamespace(dataset="x"), config={})
+
+
+@pytest.mark.parametrize(
+    "error,line,logged",
+    [
+        (PermissionError(13, "Permission denied"), "[Errno 13] Permission denied", "[Errno 13] Permission denied"),
+        (MemoryError(), "out of memory (MemoryError)", "out of memory (MemoryError)"),
+        (KeyError("oops"), "unexpected KeyError: 'oops' (traceback in", "KeyError: 'oops'"),
+    ],
+)
+def test_run_logged_ends_every_error_with_one_line_and_redacts_private_paths(tmp_path, error, line, logged):
+    private = tmp_path / "DOE_JANE_PID0042"
+    if isinstance(error, OSError):
+        error.filename = str(private / "CT0001.dcm")
+
+    def fail():
+        raise error
+
+    log_file = tmp_path / "logs" / "x.log"
+    with pytest.raises(SystemExit) as info:
+        run_logged(_fake_snakemake(log_file), fail, private_paths={"datasets.x.dicom_dir": private})
+    message = str(info.value)
+    assert message.startswith(f"error in rule ct_ingest: {line}") and "\n" not in message
+    written = log_file.read_text()
+    assert logged in written
+    assert "DOE_JANE" not in message + written
+    if isinstance(error, OSError):
+        assert "<datasets.x.dicom_dir>/CT0001.dcm" in message
+    if isinstance(error, KeyError):
+        assert "Traceback (most recent call last)" in written  # a bug leaves its traceback in the log

@@ -6,6 +6,7 @@ import sys
 from pipeline.fall.scenarios import FIGURE_FILES, scenario_names
 from pipeline.fe.cases import fe_case_scenarios
 from pipeline.codeversion import script_code_version
+from pipeline.ct.dicom_io import dicom_folder_fingerprint
 from pipeline.clean import stale_outputs
 from pipeline.mesh.segmentation import with_dataset_overrides
 
@@ -63,6 +64,23 @@ def dicom_dir(wildcards):
     if "phantom" in entry:
         return rules.ct_phantom.output.dicom.format(dataset=wildcards.dataset)
     return entry["dicom_dir"]
+
+
+def generated_dicom(wildcards):
+    """Input of ct_ingest: a phantom's generated series. A user dicom_dir is no input (its path may name the
+    patient and Snakemake records inputs in .snakemake/); the script reads it from the config.
+    """
+    if wildcards.dataset in PHANTOM_DATASETS:
+        return dicom_dir(wildcards)
+    return []
+
+
+def dicom_fingerprint(wildcards):
+    """Param of ct_ingest for a user dataset: a hash of its files' names, sizes and times (re-runs ingest when
+    a file changes; reveals no path)."""
+    if wildcards.dataset in PHANTOM_DATASETS:
+        return ""
+    return dicom_folder_fingerprint(dicom_dir(wildcards))
 
 
 def truth_labels(wildcards):

@@ -30,7 +30,9 @@ rule ct_phantom:
 
 rule ct_ingest:
     input:
-        dicom=dicom_dir,
+        # phantoms: the generated series; a user dataset's dicom_dir is read from the config by the script and
+        # enters as a fingerprint param, so Snakemake never stores or prints its (patient-named) path
+        dicom=generated_dicom,
     output:
         volume="results/{dataset}/ct/volume.nrrd",
         metadata="results/{dataset}/ct/metadata.json",
@@ -48,6 +50,7 @@ rule ct_ingest:
         mem_mb=4000,
         runtime=20,
     params:
+        dicom_files=dicom_fingerprint,
         series_uid=lambda w: config["datasets"][w.dataset].get("series_uid") or "",
         ct=json.dumps(config["ct"], sort_keys=True),
         code=script_code("ct_ingest.py"),
