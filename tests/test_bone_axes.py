@@ -53,7 +53,7 @@ def test_slice_setting_overrides_the_shape():
     pts, w = _cone([0, 0, 1.0], wide_at_high_end=True)
     axes = bone_axes(pts, w, pts, slice_direction=[0, 0, 1.0], distal_end="first_slice")
     assert axes["distal_end"] == "first_slice" and axes["long_axis"][2] < -0.999
-    with pytest.raises(ValueError, match="mesh.distal_end"):
+    with pytest.raises(ValueError, match="segmentation.distal_end"):
         bone_axes(pts, np.ones(len(pts)), pts, slice_direction=[0, 0, 1.0], distal_end="wrist")
 
 

@@ -76,7 +76,7 @@ def bone_axes(
         record, ``distal_end_setting`` and the two end volumes.
     """
     if distal_end not in DISTAL_END_CHOICES:
-        raise ValueError(f"config key mesh.distal_end: must be one of {DISTAL_END_CHOICES}, got {distal_end!r}")
+        raise ValueError(f"config key segmentation.distal_end: must be one of {DISTAL_END_CHOICES}, got {distal_end!r}")
     centroid, axes = principal_axes(centroids_mm, volumes_mm3)
     long_axis = axes[0]
     slice_direction = np.asarray(slice_direction, float)
