@@ -16,13 +16,19 @@ log = logging.getLogger(__name__)
 
 # Sub-folders of results/<dataset>/ the workflow writes; a folder of results/ holding one of them is a dataset's.
 DATASET_PARTS = ("ct", "segmentation", "mesh", "fe", "tables")
-# Folders of results/ and results/<dataset>/fe/ that are not datasets / FE cases.
+# Folders of results/ that are not datasets.
 NOT_DATASETS = {"fall", "benchmarks"}
-NOT_CASES = {"figures"}
+# A folder of results/fall/ is a scenario's, one of results/<dataset>/fe/ an FE case's, only if it holds one of
+# the files the fall_simulate / fe_case rules write there: anything else (figures/, a later stage's folder) stays.
+SCENARIO_FILES = ("grf.csv",)
+CASE_FILES = ("summary.json", "history.csv", "static.vtu", "peaks.vtu", "series.pvd", "frames", "model.inp")
 
 
-def _subdirs(folder: Path) -> list[Path]:
-    return sorted(p for p in folder.iterdir() if p.is_dir()) if folder.is_dir() else []
+def _subdirs(folder: Path, holding: tuple[str, ...] | None = None) -> list[Path]:
+    if not folder.is_dir():
+        return []
+    found = sorted(p for p in folder.iterdir() if p.is_dir())
+    return [p for p in found if any((p / name).exists() for name in holding)] if holding else found
 
 
 def _matching(folder: Path, prefix: str, suffix: str, keep: set[str]) -> list[Path]:
@@ -66,6 +72,7 @@ def stale_outputs(
     >>> root = Path(tempfile.mkdtemp())
     >>> for name in ("v1_phi0", "v2_phi0", "figures"):
     ...     (root / "results/fall" / name).mkdir(parents=True)
+    ...     (root / "results/fall" / name / ("fig6.png" if name == "figures" else "grf.csv")).touch()
     >>> [p.relative_to(root).as_posix() for p in stale_outputs(
     ...     root, fall_scenarios=["v1_phi0"], datasets=[], phantom_datasets=[], fe_cases=[])]
     ['results/fall/v2_phi0']
@@ -73,7 +80,7 @@ def stale_outputs(
     root = Path(root)
     results, logs, benchmarks = root / "results", root / "logs", root / "results" / "benchmarks"
     scenarios, keep_datasets, cases = set(fall_scenarios), set(datasets), set(fe_cases)
-    stale = [p for p in _subdirs(results / "fall") if p.name not in scenarios | NOT_CASES]
+    stale = [p for p in _subdirs(results / "fall", SCENARIO_FILES) if p.name not in scenarios]
     for folder in _subdirs(results):
         if folder.name in NOT_DATASETS or folder.name in keep_datasets:
             continue
@@ -81,7 +88,7 @@ def stale_outputs(
             stale.append(folder)
             stale += [p for p in (logs / folder.name, benchmarks / folder.name) if p.is_dir()]
     for dataset in datasets:
-        stale += [p for p in _subdirs(results / dataset / "fe") if p.name not in cases | NOT_CASES]
+        stale += [p for p in _subdirs(results / dataset / "fe", CASE_FILES) if p.name not in cases]
         stale += _matching(logs / dataset, "fe_case_", ".log", cases)
         stale += _matching(benchmarks / dataset, "fe_case_", ".tsv", cases)
     stale += [p for p in _subdirs(root / "resources" / "phantom") if p.name not in set(phantom_datasets)]
