@@ -22,3 +22,5 @@ properties:
     $ref: "schemas/materials.schema.yaml"
   fe:
     $ref: "schemas/fe.schema.yaml"
+  sensitivity:
+    $ref: "schemas/sensitivity.schema.yaml"
