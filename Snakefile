@@ -28,6 +28,7 @@ include: "workflow/rules/fall.smk"
 include: "workflow/rules/ct.smk"
 include: "workflow/rules/mesh.smk"
 include: "workflow/rules/fe.smk"
+include: "workflow/rules/sensitivity.smk"
 include: "workflow/rules/report.smk"
 include: "workflow/rules/clean.smk"
 
