@@ -17,7 +17,7 @@ log = logging.getLogger(__name__)
 # Sub-folders of results/<dataset>/ the workflow writes; a folder of results/ holding one of them is a dataset's.
 DATASET_PARTS = ("ct", "segmentation", "mesh", "fe", "tables")
 # Folders of results/ that are not datasets.
-NOT_DATASETS = {"fall", "benchmarks"}
+NOT_DATASETS = {"fall", "benchmarks", "sensitivity"}
 # A folder of results/fall/ is a scenario's, one of results/<dataset>/fe/ an FE case's, only if it holds one of
 # the files the fall_simulate / fe_case rules write there: anything else (figures/, a later stage's folder) stays.
 SCENARIO_FILES = ("grf.csv",)
