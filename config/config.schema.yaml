@@ -22,5 +22,7 @@ properties:
     $ref: "schemas/materials.schema.yaml"
   fe:
     $ref: "schemas/fe.schema.yaml"
+  subjects:
+    $ref: "schemas/subjects.schema.yaml"
   sensitivity:
     $ref: "schemas/sensitivity.schema.yaml"

@@ -2,9 +2,10 @@
 
 import math
 
+import numpy as np
 import pytest
 
-from pipeline.config import ConfigError
+from pipeline.config import ConfigError, validate_config
 from pipeline.fall.anthropometry import (
     DE_LEVA_1996,
     REFERENCE_SUBJECTS,
@@ -16,7 +17,8 @@ from pipeline.fall.anthropometry import (
     segment_masses_kg,
     segments,
 )
-from pipeline.fall.scenarios import fall_config, scenarios_from_config, subject_parameters
+from pipeline.fall.scenarios import fall_config, person_names, scenarios_from_config, subject_parameters
+from pipeline.fall.simulation import simulate_person
 
 # §4.1 of the paper (GrabCAD model, 68.4 kg)
 PAPER = {
@@ -161,3 +163,37 @@ def test_fall_config_person_replaces_the_body_parameters():
 def test_bad_person_names_the_key(subject, message):
     with pytest.raises(ConfigError, match=message.replace("(", r"\(")):
         subject_parameters(fall_config({"subject": subject})["subject"])
+
+
+def test_each_listed_subject_gives_its_own_scenario_set(tmp_path):
+    """The top-level ``subjects`` list: every scenario of the fall block, simulated with the person's body."""
+    fall = fall_config({"grid": {"v0_m_s": [1.5], "phi_arm_deg": [0, 30]}, "custom_scenarios": {}})
+    people = validate_config(
+        {
+            "subjects": [
+                {"name": "woman_160", "height_m": 1.60, "mass_kg": 55.0, "sex": "female"},
+                {"name": "man_185", "height_m": 1.85, "mass_kg": 85.0, "sex": "male"},
+            ]
+        }
+    )["subjects"]
+    assert person_names(people) == ["woman_160", "man_185"]
+    peaks = {}
+    for person in people:
+        folder = tmp_path / person["name"]
+        paths = {name: str(folder / name / "grf.csv") for name in ("v1.5_phi0", "v1.5_phi30")}
+        summary = simulate_person(fall, person, paths, folder / "peaks.csv", folder / "summary.csv", 2400.0)
+        body = body_parameters(person["height_m"], person["mass_kg"], person["sex"])
+        expected = 90.0 - math.degrees(math.asin(body["l2_m"] / body["l1_m"]))  # Table 1 at φ = 0
+        assert summary["theta2max_deg"].iloc[0] == pytest.approx(expected)
+        assert (folder / "v1.5_phi30" / "grf.csv").is_file()
+        peaks[person["name"]] = summary["grf_peak_per_hand_N"].to_numpy()
+    # a lighter, shorter body lands more softly than a heavier, taller one
+    assert np.all(peaks["woman_160"] < 0.85 * peaks["man_185"])
+
+
+def test_a_subject_name_used_twice_is_an_error():
+    person = {"name": "a", "height_m": 1.7, "mass_kg": 70.0, "sex": "male"}
+    with pytest.raises(ValueError, match="config key subjects: name 'a' is used more than once"):
+        person_names([person, person])
+    with pytest.raises(ConfigError, match="config key subjects.0.height_m"):
+        validate_config({"subjects": [{**person, "height_m": 3.0}]})

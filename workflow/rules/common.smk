@@ -3,7 +3,7 @@ import json
 import re
 import sys
 
-from pipeline.fall.scenarios import FIGURE_FILES, scenario_names
+from pipeline.fall.scenarios import FIGURE_FILES, person_names, scenario_names
 from pipeline.fe.cases import fe_case_scenarios
 from pipeline.codeversion import script_code_version
 from pipeline.ct.dicom_io import dicom_folder_fingerprint
@@ -24,6 +24,8 @@ def script_code(name):
 
 try:
     FALL_SCENARIOS = scenario_names(config["fall"])
+    # the top-level `subjects` list: one scenario set per person (rule fall_person)
+    PERSONS = person_names(config["subjects"])
 except ValueError as err:
     sys.exit(f"config/config.yaml: {err}")
 
@@ -151,6 +153,7 @@ def fall_targets():
         *rules.fall_summary.output,
         *rules.fall_table2.output,
         *rules.fall_figures.output,
+        *expand(rules.fall_person.output.summary, subject=PERSONS),
     ]
 
 

@@ -111,6 +111,38 @@ rule fall_figures:
         "../scripts/fall_figures.py"
 
 
+rule fall_person:
+    output:
+        grf=[f"results/subjects/{{subject}}/{name}/grf.csv" for name in FALL_SCENARIOS],
+        peaks="results/subjects/{subject}/peaks.csv",
+        summary=report(
+            "results/subjects/{subject}/summary.csv",
+            caption="../report/subject_summary.rst",
+            category="Fall model (paper §3–5)",
+            subcategory="subject {subject}",
+        ),
+    log:
+        "logs/subjects/{subject}.log",
+    benchmark:
+        "results/benchmarks/subjects/{subject}.tsv"
+    wildcard_constraints:
+        subject=_dataset_pattern(PERSONS),
+    conda:
+        "../envs/pipeline.yaml"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    params:
+        fall=fall_config_json(FALL_SIMULATION_KEYS),
+        person=lambda w: json.dumps(config["subjects"][PERSONS.index(w.subject)]),
+        scenarios=FALL_SCENARIOS,
+        threshold_N=config["fall"]["fracture_threshold_per_hand_N"],
+        code=script_code("fall_person.py"),
+    script:
+        "../scripts/fall_person.py"
+
+
 rule fall_all:
     input:
         fall_targets(),

@@ -91,6 +91,37 @@ def subject_parameters(subject: dict) -> dict:
     return {**rest, **body_parameters(subject["height_m"], subject["mass_kg"], subject["sex"])}
 
 
+def person_names(subjects: list[dict]) -> list[str]:
+    """Names of the validated top-level ``subjects`` list, in order.
+
+    Raises
+    ------
+    ValueError
+        A name is used twice (``config key subjects: ...``).
+    """
+    names = [person["name"] for person in subjects]
+    twice = sorted({name for name in names if names.count(name) > 1})
+    if twice:
+        raise ValueError(f"config key subjects: name {twice[0]!r} is used more than once")
+    return names
+
+
+def person_fall_block(fall: dict, person: dict) -> dict:
+    """The validated ``fall`` block with ``fall.subject`` replaced by one entry of ``subjects``.
+
+    θ20 and g stay those of ``fall.subject``; the body is de Leva's for the person's height, mass and sex.
+
+    Examples
+    --------
+    >>> block = person_fall_block(fall_config(), {"name": "a", "height_m": 1.6, "mass_kg": 55.0, "sex": "female"})
+    >>> sorted(k for k in block["subject"] if k in PERSON_KEYS), round(subject_parameters(block["subject"])["l1_m"], 3)
+    (['height_m', 'mass_kg', 'sex'], 1.203)
+    """
+    subject = {key: fall["subject"][key] for key in ("theta20_deg", "g_m_s2")}
+    subject.update({key: person[key] for key in PERSON_KEYS})
+    return fall_config({**fall, "subject": subject})
+
+
 def theta2max_deg(phi_arm_deg: float, l1_m: float, l2_m: float) -> float:
     """Arm angle θ2max that puts the hand on the ground with the arm at φ_arm to the vertical (Table 1).
 

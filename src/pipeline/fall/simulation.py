@@ -26,6 +26,7 @@ from pipeline.fall.scenarios import (
     SUMMARY_COLUMNS,
     Scenario,
     grid_scenario_name,
+    person_fall_block,
     scenarios_from_config,
     subject_parameters,
     theta2max_deg,
@@ -204,6 +205,36 @@ def write_summary(peaks_path: str | Path, fracture_threshold_per_hand_N: float, 
     summary["exceeds_fracture_threshold"] = summary["grf_peak_per_hand_N"] > fracture_threshold_per_hand_N
     write_csv(output, summary[SUMMARY_COLUMNS])
     return summary
+
+
+def simulate_person(
+    fall: dict,
+    person: dict,
+    grf_paths: dict[str, str],
+    peaks_path: str | Path,
+    summary_path: str | Path,
+    fracture_threshold_per_hand_N: float,
+) -> pd.DataFrame:
+    """Every scenario of ``fall`` for one entry of the ``subjects`` list: its GRF histories, peaks and summary.
+
+    Parameters
+    ----------
+    fall : dict
+        The validated ``fall`` block; its ``subject`` gives θ20 and g only.
+    person : dict
+        ``{name, height_m, mass_kg, sex}`` (:func:`pipeline.fall.scenarios.person_fall_block`).
+    grf_paths, peaks_path
+        As in :func:`simulate_scenarios`.
+    summary_path : path
+        :func:`write_summary` of the peaks.
+    fracture_threshold_per_hand_N : float
+    """
+    block = person_fall_block(fall, person)
+    LOG.info(
+        "%s: %s", person["name"], ", ".join(f"{k} {v:.4g}" for k, v in subject_parameters(block["subject"]).items())
+    )
+    simulate_scenarios(block, grf_paths, peaks_path)
+    return write_summary(peaks_path, fracture_threshold_per_hand_N, summary_path)
 
 
 def table2_comparison(fall: dict) -> pd.DataFrame:
