@@ -30,6 +30,7 @@ include: "workflow/rules/mesh.smk"
 include: "workflow/rules/fe.smk"
 include: "workflow/rules/sensitivity.smk"
 include: "workflow/rules/report.smk"
+include: "workflow/rules/viewer.smk"
 include: "workflow/rules/clean.smk"
 
 
@@ -40,4 +41,5 @@ rule all:
         ct_targets(),
         mesh_targets(),
         fe_targets(),
+        viewer_targets(),
         rules.provenance.output,

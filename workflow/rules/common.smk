@@ -144,6 +144,12 @@ def warn_stale_outputs():
 warn_stale_outputs()
 
 
+# ---- Viewer (viewer.smk) ----
+
+# The committed, minified three.js bundle the page inlines (built from workflow/viewer/src by `npm run build`).
+VIEWER_BUNDLE = f"{workflow.basedir}/workflow/viewer/dist/viewer.js"
+
+
 # ---- Targets of `rule all` (called after every stage file is included) ----
 
 
@@ -175,3 +181,7 @@ def fe_targets():
         *expand(rules.fe_table3.output, dataset=DATASETS),
         *expand(rules.fe_case.output.series, dataset=DATASETS, case=list(FE_CASES)),
     ]
+
+
+def viewer_targets():
+    return expand(rules.viewer.output.html, dataset=DATASETS)
