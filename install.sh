@@ -12,9 +12,10 @@ if command -v apt-get >/dev/null 2>&1; then
     # calculix-ccx: the independent FE reference the tests compare against;
     # libsuitesparse-dev + OpenBLAS: CHOLMOD (scikit-sparse builds against them);
     # the GL/X client libraries: needed to import gmsh's wheel on a headless machine;
-    # slurm-wlm + munge: the one-node Slurm of tests/test_slurm_e2e.py (scripts/slurm-single-node.sh starts it).
+    # slurm-wlm + munge: the one-node Slurm of tests/test_slurm_e2e.py (scripts/slurm-single-node.sh starts it);
+    # chromium: the real browser tests/test_viewer_browser.py drives through playwright (software WebGL).
     $SUDO apt-get install -y -qq calculix-ccx libsuitesparse-dev libopenblas0-pthread \
-        libglu1-mesa libxcursor1 libxinerama1 libxft2 libxrender1 slurm-wlm munge >/dev/null
+        libglu1-mesa libxcursor1 libxinerama1 libxft2 libxrender1 slurm-wlm munge chromium >/dev/null
 fi
 
 python3 -m venv .venv
