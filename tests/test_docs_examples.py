@@ -36,8 +36,9 @@ import pytest
 import yaml
 from workflow_utils import REPO, deep_update, make_workdir, run_snakemake
 
-from pipeline.clean import CASE_FILES, SCENARIO_FILES
+from pipeline.clean import CASE_FILES, SCENARIO_FILES, stale_outputs
 from pipeline.config import load_schema, validate_config
+from pipeline.fall.scenarios import scenario_names
 from pipeline.fe.cases import fe_case_scenarios
 
 pytestmark = pytest.mark.e2e
@@ -340,14 +341,27 @@ def _nullable_with_other_default(schema: dict, path: tuple[str, ...] = ()):
         yield from _nullable_with_other_default(sub, (*path, key))
 
 
+def _set_to_null_by_an_example(path) -> bool:
+    for _, override, _ in CONFIGS.values():
+        node = override
+        for key in path[:-1]:
+            node = node.get(key) if isinstance(node, dict) else None
+        if isinstance(node, dict) and path[-1] in node and node[path[-1]] is None:
+            return True
+    return False
+
+
 NULLABLE = list(_nullable_with_other_default(load_schema()))
+# a null that a docs example sets is dry-run by test_config_example_is_valid_and_its_dag_builds already
+NULLABLE_NOT_IN_EXAMPLES = [path for path in NULLABLE if not _set_to_null_by_an_example(path)]
 
 
 def test_the_schema_has_null_values_to_check():
     assert ("mesh", "target_elements") in NULLABLE
+    assert ("mesh", "target_elements") not in NULLABLE_NOT_IN_EXAMPLES  # docs/mesh.md shows it
 
 
-@pytest.mark.parametrize("path", NULLABLE, ids=".".join)
+@pytest.mark.parametrize("path", NULLABLE_NOT_IN_EXAMPLES, ids=".".join)
 def test_null_where_the_schema_allows_it_builds_the_dag(path, tmp_path):
     override: dict = {}
     node = override
@@ -535,7 +549,14 @@ def test_clean_stale_removes_what_the_config_no_longer_asks_for(tmp_path):
     fe_rules, common = (REPO / "workflow/rules" / name for name in ("fe.smk", "common.smk"))
     assert set(re.findall(r'"results/\{dataset\}/fe/\{case\}/([^"/]+)"', fe_rules.read_text())) & set(CASE_FILES)
     assert set(re.findall(r'"results/fall/\{scenario\}/([^"/]+)"', common.read_text())) & set(SCENARIO_FILES)
-    assert "clean_stale" not in run_snakemake(work, "-n", "--quiet").stderr  # nothing stale: no note
+    cfg = validate_config(yaml.safe_load((work / "config/config.yaml").read_text()))
+    now = {
+        "fall_scenarios": scenario_names(cfg["fall"]),
+        "datasets": sorted(cfg["datasets"]),
+        "phantom_datasets": [name for name, entry in cfg["datasets"].items() if "phantom" in entry],
+        "fe_cases": list(fe_case_scenarios(cfg["fe"])),
+    }
+    assert stale_outputs(work, **now) == []  # nothing left: the note stays away
 
 
 # ---- errors name the key the user set ----
