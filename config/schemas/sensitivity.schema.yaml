@@ -12,7 +12,7 @@ properties:
     type: integer
     minimum: 16
     maximum: 65536
-    default: 2048
+    default: 1024
   probability_samples:
     description: "Independent Monte Carlo draws for the fracture probability."
     type: integer

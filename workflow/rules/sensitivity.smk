@@ -1,6 +1,6 @@
 # Beyond the paper (docs/sensitivity.md): Sobol' indices of the peak GRF and of the radius' strain factor of
 # risk over seven inputs, and the probability of meeting the strain criterion. Not part of `rule all`
-# (about 3 min on 2 cores): `snakemake -j2 sensitivity_all`. Settings: the `sensitivity` config block.
+# (about 2 min on 2 idle cores): `snakemake -j2 sensitivity_all`. Settings: the `sensitivity` config block.
 
 
 rule sensitivity_falls:
