@@ -133,3 +133,49 @@ def axial_modulus_MPa(points_mm: np.ndarray, tets: np.ndarray, length_mm: float)
     """
     z_mm = np.asarray(points_mm)[np.asarray(tets)].mean(axis=1)[:, 2]
     return 6000.0 + 5000.0 * np.cos(np.pi * z_mm / length_mm)
+
+
+#: Radius-like profile for a 240 mm bone: (s from the proximal end mm, half width mm, half depth mm).
+_RADIUS_LIKE_SECTIONS = [
+    (0.0, 9.0, 9.0),
+    (6.0, 10.0, 10.0),
+    (13.0, 8.0, 8.0),
+    (22.0, 6.5, 6.5),
+    (40.0, 7.0, 6.8),
+    (120.0, 7.5, 7.0),
+    (180.0, 9.0, 7.5),
+    (210.0, 13.0, 9.0),
+    (240.0, 14.0, 9.5),
+]
+
+
+def radius_like(length_mm: float = 240.0, bow_mm: float = 7.0, size_mm: float = 4.0, seed: int = 1):
+    """Solid radius-like bone along +z: radial head, neck (narrowest at 22/240 of the length), shaft bowed
+    toward +x by ``bow_mm`` (lateral), flared distal end wider in x (mediolateral) than in y.
+
+    Elliptical sections through the :data:`_RADIUS_LIKE_SECTIONS` knots (scaled with ``length_mm``), joined
+    by a ruled loft (a smooth one overshoots between unevenly spaced sections). Proximal end at z = 0.
+
+    Returns
+    -------
+    points_mm, tets, axes
+        As :func:`cylinder`; the neck's narrowest knot is at ``22 / 240 · length_mm``.
+    """
+    scale = length_mm / 240.0
+
+    def build(occ):
+        loops = []
+        for s, a, b in _RADIUS_LIKE_SECTIONS:
+            z = s * scale
+            x = bow_mm * np.sin(np.pi * z / length_mm)
+            curve = occ.addEllipse(x, 0.0, z, a, b) if a > b else occ.addCircle(x, 0.0, z, a)
+            loops.append(occ.addCurveLoop([curve]))
+        occ.addThruSections(loops, makeSolid=True, makeRuled=True)
+
+    points, tets = _tetrahedralise(build, size_mm, seed)
+    axes = _straight_axes(length_mm)
+    z = points[:, 2]
+    axes["proximal_point_mm"] = [0.0, 0.0, float(z.min())]
+    axes["distal_point_mm"] = [0.0, 0.0, float(z.max())]
+    axes["length_mm"] = float(z.max() - z.min())
+    return points, tets, axes

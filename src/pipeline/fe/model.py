@@ -8,7 +8,7 @@ takes plain arrays, so it serves both the real mesh and test geometries.
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import meshio
@@ -47,10 +47,19 @@ class FEModel:
         Axial coordinate of each element centroid (0 proximal, ``length_mm`` distal).
     length_mm : float
     fixed_length_mm, load_length_mm : float
-        Extent of the fixed (proximal) and loaded (distal) regions along the axis.
+        Extent of the fixed (proximal) and, for the default distal load, loaded regions along the axis
+        (``load_length_mm`` is NaN when the load sits on given patches).
     volumes_mm3 : ndarray, shape (n_elements,)
     strain_op : scipy.sparse.csr_matrix
         DOF vector → element mean strains (:func:`pipeline.fe.elasticity.strain_operator`).
+    fixed_end_mm : float
+        Axial coordinate where the fixed region ends (``fixed_length_mm`` for a whole bone).
+    load_range_mm : tuple of float
+        Axial extent (lowest, highest) of the loaded region.
+    load_patches : tuple of (facet indices, fraction)
+        The loaded facets and the share of the resultant each set carries.
+    modelled_length_mm : float
+        Axial extent of the mesh (``length_mm`` for a whole bone, less for a segment).
     """
 
     basis: Basis
@@ -70,6 +79,10 @@ class FEModel:
     load_length_mm: float
     volumes_mm3: np.ndarray
     strain_op: sp.csr_matrix = field(repr=False)
+    fixed_end_mm: float = float("nan")
+    load_range_mm: tuple[float, float] = (float("nan"), float("nan"))
+    load_patches: tuple = field(default=(), repr=False)
+    modelled_length_mm: float = float("nan")
 
     @property
     def node_coords_mm(self) -> np.ndarray:
@@ -100,11 +113,24 @@ class FEModel:
         element thick) lets the "robust" maximum creep toward the singularity
         as the mesh is refined (+7.8 % from 19k to 48k tets on a radius-sized
         tube; +1.5 % with a 5 mm margin).
+
+        The robust region is the load path between the two: an element beyond the loaded region
+        (e.g. distal to a radial-neck band) carries no load. It is empty when the fixed and loaded
+        regions lie within two margins of each other.
         """
-        inside = (self.axial_mm > self.fixed_length_mm + end_margin_mm) & (
-            self.axial_mm < self.length_mm - self.load_length_mm - end_margin_mm
+        inside = (self.axial_mm > self.fixed_end_mm + end_margin_mm) & (
+            self.axial_mm < self.load_range_mm[0] - end_margin_mm
         )
         return inside & ~self.boundary_elements()
+
+    def redirected(self, direction: np.ndarray) -> FEModel:
+        """The same model with the resultant along another unit ``direction`` (same patches and shares)."""
+        direction = np.asarray(direction, dtype=float)
+        return replace(
+            self,
+            direction=direction,
+            load_unit_N=boundary.patch_load_vector(self.basis, list(self.load_patches), direction),
+        )
 
 
 def check_materials(E_MPa: np.ndarray, nu: np.ndarray, density_kg_m3: np.ndarray, source: str) -> None:
@@ -129,10 +155,14 @@ def build_model(
     *,
     element_order: int = 10,
     fixed_length_mm: float,
-    load_length_mm: float,
+    load_length_mm: float | None = None,
     phi_arm_deg: float,
     load_plane: str = "second_axis",
     source: str = "mesh",
+    load_faces: list[tuple[np.ndarray, float]] | None = None,
+    load_range_mm: tuple[float, float] | None = None,
+    fixed_from_mm: float = 0.0,
+    fixed_key: str = "fe.fixed_length_mm",
 ) -> FEModel:
     """Assemble the model of §6.2 from arrays.
 
@@ -148,14 +178,25 @@ def build_model(
         Bone frame as in ``bone_axes.json``: ``long_axis``, ``second_axis``,
         ``third_axis``, ``proximal_point_mm``, ``length_mm``.
     element_order : {4, 10}
-    fixed_length_mm, load_length_mm : float
-        Extent of the fixed proximal and loaded distal regions along the axis.
+    fixed_length_mm : float
+        Extent of the fixed region along the axis, from ``fixed_from_mm``.
+    load_length_mm : float, optional
+        Without ``load_faces``: the GRF is spread over the boundary faces within this of the distal end.
     phi_arm_deg : float
         Angle between the GRF and the long axis (degrees).
     load_plane : {"second_axis", "third_axis"}
         Axis that, with the long axis, spans the plane of the GRF.
     source : str
         Name of the input (file) used in error messages.
+    load_faces : list of (ndarray of int, shape (k, 3); float), optional
+        Loaded boundary triangles (vertex indices) and the share of the resultant each set carries
+        (:mod:`pipeline.fe.sites`); replaces the distal ``load_length_mm`` region.
+    load_range_mm : (float, float), optional
+        Axial extent of the loaded region given by ``load_faces`` (default: that of their vertices).
+    fixed_from_mm : float
+        Axial coordinate the fixed region starts from (0: the bone's proximal end; a cut for a segment).
+    fixed_key : str
+        Config key named if the fixed region holds too few nodes.
 
     Raises
     ------
@@ -169,8 +210,19 @@ def build_model(
     )
     basis = elasticity.vector_basis(mesh, element_order)
     density_t_mm3 = np.asarray(density_kg_m3, dtype=float) * DENSITY_T_MM3_PER_KG_M3
-    fixed = boundary.fixed_dofs(basis, axes, fixed_length_mm)
-    facets = boundary.load_facets(mesh, axes, load_length_mm)
+    fixed = boundary.fixed_dofs(basis, axes, fixed_length_mm, fixed_from_mm, fixed_key)
+    length_mm = float(axes["length_mm"])
+    if load_faces is None:
+        patches = [(boundary.load_facets(mesh, axes, load_length_mm), 1.0)]
+        load_range_mm = (length_mm - load_length_mm, length_mm)
+    else:
+        patches = [(boundary.facets_of_faces(mesh, faces), float(share)) for faces, share in load_faces]
+        if load_range_mm is None:
+            s_loaded = boundary.axial_coordinate_mm(
+                np.asarray(points_mm)[np.concatenate([np.asarray(f).ravel() for f, _ in load_faces])], axes
+            )
+            load_range_mm = (float(s_loaded.min()), float(s_loaded.max()))
+    facets = np.concatenate([f for f, _ in patches])
     direction = boundary.load_direction(axes, phi_arm_deg, load_plane)
     centroids = mesh.p[:, mesh.t].mean(axis=1).T
     return FEModel(
@@ -182,15 +234,19 @@ def build_model(
         M=elasticity.mass_matrix(basis, density_t_mm3),
         fixed=fixed,
         free=np.setdiff1d(np.arange(basis.N), fixed),
-        load_unit_N=boundary.unit_load_vector(basis, facets, direction),
+        load_unit_N=boundary.patch_load_vector(basis, patches, direction),
         direction=direction,
         load_facets=facets,
         axial_mm=boundary.axial_coordinate_mm(centroids, axes),
-        length_mm=float(axes["length_mm"]),
+        length_mm=length_mm,
         fixed_length_mm=float(fixed_length_mm),
-        load_length_mm=float(load_length_mm),
+        load_length_mm=float(load_length_mm) if load_faces is None else float("nan"),
         volumes_mm3=elasticity.element_volumes_mm3(basis),
         strain_op=elasticity.strain_operator(basis),
+        fixed_end_mm=float(fixed_from_mm + fixed_length_mm),
+        load_range_mm=(float(load_range_mm[0]), float(load_range_mm[1])),
+        load_patches=tuple(patches),
+        modelled_length_mm=float(np.ptp(boundary.axial_coordinate_mm(mesh.p.T, axes))),
     )
 
 
