@@ -58,8 +58,12 @@ materials:
 fe:
   # linear-elastic FE of the radius, Table 3 (docs/fe.md, config/schemas/fe.schema.yaml)
   element_order: 10          # 10-node tets (4-node ones are far too stiff in bending)
-  fixed_length_mm: 10.0      # proximal (elbow) region fixed in x, y, z
-  load_length_mm: 5.0        # distal faces carrying the GRF, area-weighted
+  load_protocols:            # where the bone is held and loaded, side by side (docs/fe.md)
+    - radial_neck            #   §6.2 literally: elbow fixed, GRF on the radial neck -> tables/table3.csv
+    - physiological          #   Burkhart 2012: potted distal segment, GRF through the fossae -> table3_physiological.csv
+    - distal_articular       #   elbow fixed, GRF on the distal end (24 cm cantilever) -> table3_distal_articular.csv
+  fixed_length_mm: 10.0      # radial_neck, distal_articular: proximal (elbow) region fixed in x, y, z
+  load_length_mm: 5.0        # distal_articular: distal faces carrying the GRF, area-weighted
   load_plane: second_axis    # GRF tilted by phi_arm from the long axis toward this bone axis
   phi_arm_deg: [0, 15, 30]   # one case and Table 3 row each
   protocol: paper            # paper: paper_scenario's GRF in every direction | per_scenario

@@ -151,7 +151,8 @@ properties:
     maximum: 0.01
     default: 0.0001
   fracture_threshold_per_hand_N:
-    description: Distal-radius fracture threshold on the force per hand (Kim and Ashton-Miller 2009) [N].
+    description: Distal-radius fracture threshold on the force per hand (Kim and Ashton-Miller 2009) [N]; the one threshold of the fall summary, the fall figures and Table 3's force criterion.
     type: number
     exclusiveMinimum: 0
+    maximum: 100000
     default: 2400.0

@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from pipeline.fe import dynamics, export, loads, statistics
+from pipeline.fe import dynamics, export, loads, protocols, statistics
 from pipeline.fe import model as fe_model
 from pipeline.fe.solver import one_blas_thread
 from pipeline.fe.strain_stress import equivalent_strain, principal_strains
@@ -43,26 +43,76 @@ def element_fields(strain: np.ndarray, model: fe_model.FEModel) -> dict:
 def _peak(
     values: np.ndarray, t_s: np.ndarray, model: fe_model.FEModel, eligible: np.ndarray, robust: dict, regions: dict
 ):
-    """Raw and robust peaks of an (n_elements, n_times) field with time and site."""
+    """Raw and robust peaks of an (n_elements, n_times) field with time and site.
+
+    With no eligible element (the fixed and loaded regions within two margins of each other, e.g. a
+    radial-neck band next to the elbow) the robust entries are None and the robust history NaN.
+    """
     element, step = np.unravel_index(int(np.argmax(values)), values.shape)
-    robust_t = np.array(
-        [statistics.robust_max(values[:, k], model.volumes_mm3, eligible, robust) for k in range(values.shape[1])]
-    )
-    robust_step = int(np.argmax(robust_t))
-    masked = np.where(eligible, values[:, robust_step], -np.inf)
-    robust_element = int(np.argmax(masked))
-    out = {}
-    for prefix, e, k, value in (
-        ("", element, step, float(values[element, step])),
-        ("robust_", robust_element, robust_step, float(robust_t[robust_step])),
-    ):
+    peaks = [("", element, step, float(values[element, step]))]
+    if eligible.any():
+        robust_t = np.array(
+            [statistics.robust_max(values[:, k], model.volumes_mm3, eligible, robust) for k in range(values.shape[1])]
+        )
+        robust_step = int(np.argmax(robust_t))
+        masked = np.where(eligible, values[:, robust_step], -np.inf)
+        peaks.append(("robust_", int(np.argmax(masked)), robust_step, float(robust_t[robust_step])))
+    else:
+        robust_t = np.full(values.shape[1], np.nan)
+    out = {f"robust_{key}": None for key in ("value", "t_s", "step", "site_pct", "site_mm", "region")}
+    for prefix, e, k, value in peaks:
         site = float(statistics.site_from_distal_pct(model.axial_mm[e], model.length_mm))
         out[prefix + "value"] = value
         out[prefix + "t_s"] = float(t_s[k])
         out[prefix + "step"] = int(k)
         out[prefix + "site_pct"] = site
+        out[prefix + "site_mm"] = float(model.length_mm - model.axial_mm[e])
         out[prefix + "region"] = statistics.region(site, regions["distal_pct"], regions["proximal_pct"])
     return out, robust_t
+
+
+def validity(max_displacement_mm: float, modelled_length_mm: float, strain: float, limits: dict) -> dict:
+    """Whether a case stays in the small-displacement linear-elastic range (``fe.validity`` limits).
+
+    Parameters
+    ----------
+    max_displacement_mm : float
+        Largest nodal displacement over the analysis.
+    modelled_length_mm : float
+        Axial length of the modelled bone (the segment for a cut radius).
+    strain : float
+        The equivalent strain compared with ``limits["max_strain"]`` (robust maximum, else raw).
+
+    Examples
+    --------
+    >>> validity(6.0, 240.0, 0.004, {"max_displacement_fraction": 0.02, "max_strain": 0.01})["linear"]
+    False
+    """
+    fraction = max_displacement_mm / modelled_length_mm
+    reasons = []
+    if fraction > limits["max_displacement_fraction"]:
+        reasons.append(
+            f"max displacement {max_displacement_mm:.2f} mm = {100 * fraction:.1f} % of the "
+            f"{modelled_length_mm:.0f} mm bone (limit {100 * limits['max_displacement_fraction']:g} %)"
+        )
+    if strain > limits["max_strain"]:
+        reasons.append(f"equivalent strain {strain:.4f} beyond the elastic range (limit {limits['max_strain']:g})")
+    return {
+        "displacement_fraction_of_length": float(fraction),
+        "modelled_length_mm": float(modelled_length_mm),
+        "strain_checked": float(strain),
+        "linear": not reasons,
+        "reasons": reasons,
+    }
+
+
+def critical_volume_site_mm(values: np.ndarray, model: fe_model.FEModel, threshold: float) -> float:
+    """Volume-weighted median distance (mm) from the distal end of the elements with ``values >= threshold``."""
+    above = values >= threshold
+    distance = model.length_mm - model.axial_mm[above]
+    order = np.argsort(distance, kind="stable")
+    cumulative = np.cumsum(model.volumes_mm3[above][order])
+    return float(distance[order][int(np.searchsorted(cumulative, 0.5 * cumulative[-1]))])
 
 
 def evaluate(
@@ -111,12 +161,13 @@ def _evaluate(model, u_unit_mm, response, load, settings):
     quantile_t = np.array(
         [statistics.weighted_quantile(eq[:, k], model.volumes_mm3, 1.0 - critical) for k in range(t_s.size)]
     )
+    critical_step = int(np.argmax(quantile_t))
     u_max_t = response.max_displacement_mm()
     peak_force_N = load.peak_N
     static_strain = (model.strain_op @ (peak_force_N * u_unit_mm)).reshape(-1, 6)
     static_eq = equivalent_strain(static_strain, model.nu)
     static_vm = static_eq * model.E_MPa
-    static_robust_vm = statistics.robust_max(static_vm, model.volumes_mm3, eligible, robust)
+    static_robust_vm = statistics.robust_max(static_vm, model.volumes_mm3, eligible, robust) if eligible.any() else None
     static_u_max = float(np.linalg.norm(model.nodal(peak_force_N * u_unit_mm), axis=1).max())
     first_yield = fracture["yield_strains"][0]
     summary = {
@@ -132,10 +183,20 @@ def _evaluate(model, u_unit_mm, response, load, settings):
         "max_displacement_mm": float(u_max_t.max()),
         "t_max_displacement_s": float(t_s[int(np.argmax(u_max_t))]),
         "dynamic_amplification_displacement": float(u_max_t.max() / static_u_max),
-        "dynamic_amplification_robust_von_mises": float(vm_robust_t.max() / static_robust_vm),
+        "dynamic_amplification_robust_von_mises": (
+            float(vm_robust_t.max() / static_robust_vm) if static_robust_vm else None
+        ),
         "max_volume_fraction_above_yield": {k: float(v.max()) for k, v in fractions.items()},
         "strain_factor_of_risk": float(quantile_t.max() / first_yield),
-        "force_factor_of_risk": peak_force_N / fracture["force_threshold_N"],
+        # linear elasticity: the criterion is met at the applied peak divided by the factor of risk
+        "failure_load_N": float(peak_force_N * first_yield / quantile_t.max()),
+        "critical_volume_site_mm": critical_volume_site_mm(eq[:, critical_step], model, quantile_t[critical_step]),
+        "validity": validity(
+            float(u_max_t.max()),
+            model.modelled_length_mm,
+            eq_peak["robust_value"] if eq_peak["robust_value"] is not None else eq_peak["value"],
+            settings["validity"],
+        ),
         "n_elements": int(model.E_MPa.size),
         "n_dofs": int(model.basis.N),
         "n_steps": int(t_s.size - 1),
@@ -166,6 +227,8 @@ def run_case(
     grf_csv: str,
     settings: dict,
     phi_arm_deg: float,
+    load_protocol: str,
+    scenario: str,
     summary_json: str,
     history_csv: str,
     static_vtu: str,
@@ -184,6 +247,10 @@ def run_case(
         The validated ``fe`` config block.
     phi_arm_deg : float
         GRF direction relative to the long axis (degrees).
+    load_protocol : str
+        Where the bone is fixed and loaded (:mod:`pipeline.fe.protocols`).
+    scenario : str
+        Name of the fall scenario whose GRF ``grf_csv`` holds (recorded in the summary).
     summary_json, history_csv, static_vtu, peaks_vtu, series_pvd : str
         Outputs; ``frames_dir`` receives the VTU frames that ``series_pvd`` lists.
     model_inp : str
@@ -201,15 +268,13 @@ def run_case(
     axes = fe_model.read_axes(bone_axes_json)
     t_grf, f_grf = loads.read_grf(grf_csv)
     history_in = loads.load_history(t_grf, f_grf, settings["dt_s"], settings["end_fraction_of_peak"])
-    model = fe_model.build_model(
-        **arrays,
-        axes=axes,
-        element_order=settings["element_order"],
-        fixed_length_mm=settings["fixed_length_mm"],
-        load_length_mm=settings["load_length_mm"],
-        phi_arm_deg=phi_arm_deg,
-        load_plane=settings["load_plane"],
-        source=str(mesh_vtu),
+    model, site = protocols.protocol_model(arrays, axes, settings, load_protocol, phi_arm_deg, source=str(mesh_vtu))
+    log.info(
+        "%s: fixed up to %.1f mm, loaded %.1f–%.1f mm from the proximal end",
+        load_protocol,
+        site["fixed_to_mm"],
+        site["load_from_mm"],
+        site["load_to_mm"],
     )
     log.info(
         "model assembled in %.1f s: %d elements, %d DOFs, %d steps of %g s",
@@ -234,7 +299,18 @@ def run_case(
         history_in.t_s.size,
         time.perf_counter() - started,
     )
+    if not summary["validity"]["linear"]:
+        log.warning(
+            "%s, phi %g: beyond the small-displacement linear-elastic range (%s); a fracture verdict is an "
+            "extrapolation",
+            load_protocol,
+            phi_arm_deg,
+            "; ".join(summary["validity"]["reasons"]),
+        )
     summary.update(
+        load_protocol=load_protocol,
+        grf_scenario=scenario,
+        load_site={k: (v if not isinstance(v, float) or np.isfinite(v) else None) for k, v in site.items()},
         phi_arm_deg=float(phi_arm_deg),
         natural_frequencies_Hz=[float(f) for f in frequencies_Hz],
         method=settings["method"],
@@ -249,7 +325,10 @@ def run_case(
         _vertex_fields(model, static_u),
         element_fields((model.strain_op @ static_u).reshape(-1, 6), model),
     )
-    vm_step, eq_step = summary["von_mises"]["robust_step"], summary["equiv_strain"]["robust_step"]
+    vm_step, eq_step = (
+        peak["step"] if peak["robust_step"] is None else peak["robust_step"]
+        for peak in (summary["von_mises"], summary["equiv_strain"])
+    )
     at_vm, at_eq = element_fields(strains[:, vm_step], model), element_fields(strains[:, eq_step], model)
     export.write_vtu(
         peaks_vtu,
@@ -289,5 +368,5 @@ def run_case(
     )
     write_csv(history_csv, history)
     write_json(summary_json, summary)
-    log.info("case phi %g done in %.1f s", phi_arm_deg, time.perf_counter() - started)
+    log.info("case %s phi %g done in %.1f s", load_protocol, phi_arm_deg, time.perf_counter() - started)
     return summary

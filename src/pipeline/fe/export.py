@@ -66,7 +66,12 @@ def surface_figure(
     long_axis: np.ndarray,
     colorbar_label: str,
 ) -> None:
-    """Bone surface coloured by an element field, one panel per case, one colour scale.
+    """Bone surface coloured by an element field, one panel per case, each with its own colour scale.
+
+    The panels' peaks differ by an order of magnitude between protocols and angles, so one scale for all
+    would leave the smaller ones blank. Each panel's scale spans its surface values; the element holding
+    the panel's peak (anywhere in the bone, inside or on the surface) is marked with a star and its value
+    is in the panel title.
 
     Parameters
     ----------
@@ -77,28 +82,34 @@ def surface_figure(
         Drawn vertical.
     """
     faces, owner = boundary_triangles(tets)
-    vmax = max(float(np.max(values[owner])) for _, values in panels)
-    vmin = min(float(np.min(values[owner])) for _, values in panels)
     up = np.asarray(long_axis, dtype=float)
     right = np.cross(up, view_axis)
     right /= np.linalg.norm(right)
     frame = np.column_stack([right, view_axis, up])
-    local = (points_mm - points_mm.mean(axis=0)) @ frame
+    centre = points_mm.mean(axis=0)
+    local = (points_mm - centre) @ frame
+    centroids = (points_mm[tets[:, :4]].mean(axis=1) - centre) @ frame
     cmap = plt.get_cmap("jet")
-    norm = matplotlib.colors.Normalize(vmin=vmin, vmax=vmax)
     # Orthographic side view drawn in 2-D, far triangles first (painter's algorithm): a 3-D axes
     # would shrink a bone ten times longer than wide to a sliver of the panel.
     order = np.argsort(-local[faces, 1].mean(axis=1), kind="stable")
     outline = local[faces[order]][:, :, [0, 2]]
-    fig, axes = plt.subplots(1, len(panels), figsize=(1.9 * len(panels) + 1.6, 8.0), squeeze=False)
+    fig, axes = plt.subplots(
+        1, len(panels), figsize=(2.6 * len(panels) + 0.6, 8.0), squeeze=False, layout="constrained"
+    )
     for ax, (title, values) in zip(axes[0], panels):
-        ax.add_collection(PolyCollection(outline, facecolors=cmap(norm(values[owner[order]])), linewidths=0))
+        surface = values[owner]
+        norm = matplotlib.colors.Normalize(vmin=float(surface.min()), vmax=float(surface.max()))
+        ax.add_collection(PolyCollection(outline, facecolors=cmap(norm(surface[order])), linewidths=0))
+        peak = int(np.argmax(values))
+        ax.plot(*centroids[peak, [0, 2]], marker="*", markersize=16, color="white", markeredgecolor="black")
         ax.autoscale_view()
         ax.set_aspect("equal")
         ax.set_axis_off()
-        ax.set_title(f"{title}\n(distal end up)")
-    mappable = matplotlib.cm.ScalarMappable(norm=norm, cmap=cmap)
-    fig.colorbar(mappable, ax=fig.axes, shrink=0.7, label=colorbar_label)
+        ax.set_title(f"{title}\npeak {values[peak]:.3g} (★)\n(distal end up)", fontsize=9)
+        fig.colorbar(
+            matplotlib.cm.ScalarMappable(norm=norm, cmap=cmap), ax=ax, shrink=0.6, label=colorbar_label, pad=0.02
+        )
     save_figure(fig, path)
 
 
