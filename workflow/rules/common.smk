@@ -4,7 +4,8 @@ import re
 import sys
 
 from pipeline.fall.scenarios import FIGURE_FILES, person_names, scenario_names
-from pipeline.fe.cases import fe_case_scenarios
+from pipeline.fe.cases import cases_of, fe_case_scenarios
+from pipeline.fe.protocols import PAPER_LITERAL, table3_name
 from pipeline.codeversion import script_code_version
 from pipeline.ct.dicom_io import dicom_folder_fingerprint
 from pipeline.clean import stale_outputs
@@ -103,6 +104,34 @@ def segmentation_settings(dataset):
 # ---- FE (fe.smk) ----
 
 FE_CASES = fe_case_scenarios(config["fe"])
+FE_LOAD_PROTOCOLS = list(config["fe"]["load_protocols"])
+
+
+def fe_protocol_files(template):
+    """One path per load protocol (config order): ``{name}`` → table3 / table3_<protocol>, ``{suffix}`` → "" / _<protocol>.
+
+    The paper-literal protocol keeps the plain names (table3.csv, fig12_von_mises.png).
+    """
+    return [
+        template.format(
+            name=table3_name(protocol),
+            suffix="" if protocol == PAPER_LITERAL else f"_{protocol}",
+            dataset="{dataset}",
+        )
+        for protocol in FE_LOAD_PROTOCOLS
+    ]
+
+
+def fe_sensitivity_cases():
+    """The radial-neck cases (one per φ_arm), whose GRFs load the band sensitivity table."""
+    return cases_of(FE_CASES, PAPER_LITERAL)
+
+
+def fe_sensitivity_csv():
+    """The radial-neck band sensitivity table as an input of fe_table3, if that protocol is run."""
+    if PAPER_LITERAL in FE_LOAD_PROTOCOLS:
+        return rules.fe_sensitivity.output.csv
+    return []
 
 
 def fe_case_mem_mb():
@@ -180,6 +209,11 @@ def fe_targets():
     return [
         *expand(rules.fe_table3.output, dataset=DATASETS),
         *expand(rules.fe_case.output.series, dataset=DATASETS, case=list(FE_CASES)),
+        *(
+            expand(rules.fe_sensitivity.output.csv, dataset=DATASETS)
+            if PAPER_LITERAL in FE_LOAD_PROTOCOLS
+            else []
+        ),
     ]
 
 

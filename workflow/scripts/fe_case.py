@@ -11,6 +11,8 @@ run_logged(
     grf_csv=snakemake.input.grf,
     settings=json.loads(snakemake.params.settings),
     phi_arm_deg=float(snakemake.params.phi_arm_deg),
+    load_protocol=snakemake.params.load_protocol,
+    scenario=snakemake.params.scenario,
     summary_json=snakemake.output.summary,
     history_csv=snakemake.output.history,
     static_vtu=snakemake.output.static,

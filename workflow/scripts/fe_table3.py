@@ -10,8 +10,10 @@ run_logged(
     peaks_vtus=list(snakemake.input.peaks),
     bone_axes_json=snakemake.input.axes,
     settings=json.loads(snakemake.params.settings),
-    table_csv=snakemake.output.csv,
+    force_threshold_N=float(snakemake.params.threshold_N),
+    table_csvs=list(snakemake.output.csvs),
     table_md=snakemake.output.md,
-    fig_von_mises_png=snakemake.output.fig_von_mises,
-    fig_strain_png=snakemake.output.fig_strain,
+    fig_von_mises_pngs=list(snakemake.output.fig_von_mises),
+    fig_strain_pngs=list(snakemake.output.fig_strain),
+    sensitivity_csv=snakemake.input.sensitivity or None,
 )
