@@ -229,8 +229,8 @@ def material_figure(path: str | Path, nodes_mm, tets, materials: dict, axes: dic
 
     The sections show the elements whose centroids lie within one mean edge
     length of a plane: the longitudinal plane through the centroid spanned by
-    the long and second axes, and transverse planes at 15, 50 and 85 % of the
-    length from the proximal end.
+    the long and second axes, and transverse planes at 85, 50 and 15 % of the
+    length from the distal end (positions are from the distal end, as in Table 3).
     """
     centroids = nodes_mm[tets[:, :4]].mean(axis=1)
     edge_mm = np.linalg.norm(nodes_mm[tets[:, 0]] - nodes_mm[tets[:, 1]], axis=1).mean()
@@ -248,16 +248,17 @@ def material_figure(path: str | Path, nodes_mm, tets, materials: dict, axes: dic
     ax_e.set(xlabel="E (MPa)", ylabel="elements", title="Young's modulus over elements")
     ax_long = fig.add_subplot(grid[1, :])
     near = np.abs(d) < edge_mm
-    sc = ax_long.scatter(s[near], t[near], **{**style, "c": e[near]})
-    ax_long.set(xlabel="axial position from proximal end (mm)", ylabel="transverse (mm)", title="longitudinal section")
-    ax_long.set_aspect("equal")
     length = float(axes.get("length_mm", s.max()))
+    # one convention with Table 3: positions from the distal end
+    sc = ax_long.scatter(length - s[near], t[near], **{**style, "c": e[near]})
+    ax_long.set(xlabel="distance from the distal end (mm)", ylabel="transverse (mm)", title="longitudinal section")
+    ax_long.set_aspect("equal")
     for col, fraction in enumerate((0.15, 0.5, 0.85)):
         ax = fig.add_subplot(grid[2, 2 * col : 2 * col + 2])
         near = np.abs(s - fraction * length) < edge_mm
         ax.scatter(t[near], d[near], **{**style, "c": e[near]})
         ax.set(
-            title=f"cross-section, {100 * fraction:.0f} % of length",
+            title=f"cross-section, {100 * (1 - fraction):.0f} % from the distal end",
             xlabel="second axis (mm)",
             ylabel="third axis (mm)",
         )
