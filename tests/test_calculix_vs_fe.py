@@ -148,3 +148,73 @@ def test_natural_frequencies_match_ccx_frequency_step(case):
     np.testing.assert_allclose(frequencies_Hz, case["f_ccx_Hz"], rtol=5e-3 if case["order"] == 4 else 1e-5)
     if case["order"] == 4:
         assert np.all(case["f_ccx_Hz"] > frequencies_Hz)
+
+
+# ---- every load protocol's exported deck (issue 10) ----
+
+#: The radius-like test bone is 120 mm long: the protocols' lengths scaled to it.
+PROTOCOL_SETTINGS = {
+    "element_order": 10,
+    "load_plane": "second_axis",
+    "fixed_length_mm": 4.0,
+    "load_length_mm": 3.0,
+    "radial_neck": {
+        "search_pct": 15.0,
+        "band_length_mm": 5.0,
+        "offset_mm": 0.0,
+        "profile_step_mm": 1.0,
+        "smoothing_mm": 5.0,
+    },
+    "physiological": {
+        "segment_length_mm": 40.0,
+        "pot_depth_mm": 5.0,
+        "scaphoid_fraction": 0.6,
+        "articular_depth_mm": 10.0,
+        "articular_max_angle_deg": 45.0,
+        "lateral": "bow",
+    },
+}
+
+
+@pytest.fixture(scope="module")
+def radius_bone():
+    from pipeline.fe import geometry
+
+    points, tets, axes = geometry.radius_like(length_mm=120.0, bow_mm=4.0, size_mm=4.5)
+    rng = np.random.default_rng(10)
+    n = len(tets)
+    return {
+        "points_mm": points,
+        "tets": tets,
+        "E_MPa": rng.uniform(600.0, 12000.0, n),
+        "nu": np.full(n, 0.3),
+        "density_kg_m3": rng.uniform(1000.0, 1900.0, n),
+    }, axes
+
+
+@pytest.mark.parametrize("load_protocol", ["radial_neck", "physiological", "distal_articular"])
+def test_every_protocols_exported_deck_runs_in_ccx_and_matches_our_static_solution(
+    radius_bone, load_protocol, tmp_path
+):
+    from pipeline.fe.loads import LoadHistory
+    from pipeline.fe.protocols import protocol_model
+
+    arrays, axes = radius_bone
+    model, _ = protocol_model(arrays, axes, PROTOCOL_SETTINGS, load_protocol, 20.0)
+    # two dynamic increments only: the comparison is the static step at the peak force
+    history = LoadHistory(
+        t_s=np.array([0.0, 1e-4, 2e-4]), force_N=np.array([0.0, 750.0, 1500.0]), dt_s=1e-4, peak_N=1500.0, t_peak_s=2e-4
+    )
+    write_fe_model_inp(tmp_path / "model.inp", model, history)
+    run = run_ccx(tmp_path / "model.inp")
+    n_nodes, n_elements = len(model.node_coords_mm), len(model.E_MPa)
+    _, u_ccx = nodal_history(run.blocks, n_nodes=n_nodes)
+    _, s_ccx = element_history(run.blocks, n_elements)
+    static = dynamics.static_unit_displacement(model) * history.peak_N
+    vm = strain_stress.von_mises_MPa(
+        strain_stress.stress_MPa((model.strain_op @ static).reshape(-1, 6), model.E_MPa, model.nu)
+    )
+    vm_ccx = strain_stress.von_mises_MPa(ccx_to_fe_order(s_ccx[-1].mean(axis=1)))
+    assert relative(model.nodal(static), u_ccx[-1]) < 1e-5
+    assert relative(vm, vm_ccx) < 1e-5
+    assert np.linalg.norm(u_ccx[-1], axis=1).max() > 0.0

@@ -15,7 +15,7 @@ from pipeline.config import validate_config
 from pipeline.fe import geometry
 from pipeline.fe.case import run_case
 from pipeline.fe.errors import FEInputError
-from pipeline.fe.table3 import PAPER_TABLE3, write_table3
+from pipeline.fe.table3 import PAPER_TABLE3, markdown, table3, table_row, verdict, write_table3
 
 FE_SCHEMA = "config/schemas/fe.schema.yaml"
 OUTPUTS = ("summary.json", "history.csv", "static.vtu", "peaks.vtu", "series.pvd")
@@ -47,13 +47,15 @@ def inputs(tmp_path_factory):
     return root
 
 
-def run(inputs, out, phi, cfg, mesh="radius.vtu"):
+def run(inputs, out, phi, cfg, mesh="radius.vtu", scenario="v1.5_phi15"):
     return run_case(
         str(inputs / mesh),
         str(inputs / "bone_axes.json"),
         str(inputs / "grf.csv"),
         cfg,
         phi,
+        "distal_articular",  # the tube has no radial head: loaded on its distal end
+        scenario,
         *(str(out / name) for name in OUTPUTS),
         str(out / "frames"),
         str(out / "model.inp"),
@@ -62,7 +64,7 @@ def run(inputs, out, phi, cfg, mesh="radius.vtu"):
 
 @pytest.fixture(scope="module")
 def cases(inputs, tmp_path_factory):
-    cfg = settings(dt_s=0.002)
+    cfg = settings(dt_s=0.002, load_protocols=["distal_articular"])
     out = {}
     for phi in (0.0, 30.0):
         directory = tmp_path_factory.mktemp(f"phi{phi:g}")
@@ -115,17 +117,18 @@ def test_slow_fall_pulse_is_quasi_static_and_bending_raises_stress(cases):
 def test_table3_rows_fracture_assessment_and_figures(inputs, cases, tmp_path):
     cfg, out = cases
     dirs = [out[phi][0] for phi in (30.0, 0.0)]  # out of order on purpose
-    table = write_table3(
+    tables = write_table3(
         [str(d / "summary.json") for d in dirs],
         [str(d / "peaks.vtu") for d in dirs],
         str(inputs / "bone_axes.json"),
         cfg,
-        str(tmp_path / "table3.csv"),
+        2400.0,
+        [str(tmp_path / "table3_distal_articular.csv")],
         str(tmp_path / "table3.md"),
-        str(tmp_path / "fig12.png"),
-        str(tmp_path / "fig13.png"),
+        [str(tmp_path / "fig12.png")],
+        [str(tmp_path / "fig13.png")],
     )
-    csv = pd.read_csv(tmp_path / "table3.csv")
+    csv = pd.read_csv(tmp_path / "table3_distal_articular.csv")
     assert list(csv["phi_arm_deg"]) == [0.0, 30.0]
     assert list(csv.columns[:6]) == [
         "phi_arm_deg",
@@ -141,9 +144,41 @@ def test_table3_rows_fracture_assessment_and_figures(inputs, cases, tmp_path):
         assert (row["strain_factor_of_risk"] >= 1.0) == (row["volume_fraction_above_0.007"] > 0.02)
         assert row["robust_von_mises_region"] in ("distal", "diaphysis", "proximal")
         assert row["same_region"] == (row["robust_von_mises_region"] == row["robust_equiv_strain_region"])
+        # failure load by linear scaling: the applied peak over the strain factor of risk
+        assert row["failure_load_N"] == pytest.approx(row["peak_grf_N"] / row["strain_factor_of_risk"], rel=1e-9)
+        assert row["load_protocol"] == "distal_articular" and row["grf_scenario"] == "v1.5_phi15"
     md = (tmp_path / "table3.md").read_text()
     assert f"{PAPER_TABLE3[30.0][0]:g}" in md and "Fracture assessment" in md
-    assert (tmp_path / "fig12.png").stat().st_size > 10_000 and len(table) == 2
+    assert (tmp_path / "fig12.png").stat().st_size > 10_000 and len(tables["distal_articular"]) == 2
+
+
+def test_validity_is_recorded_and_flags_the_rows_beyond_the_linear_range(cases):
+    cfg, out = cases
+    limits = cfg["validity"]
+    for _, summary in out.values():
+        validity = summary["validity"]
+        assert 200.0 <= validity["modelled_length_mm"] <= 204.0  # the bowed tube's end faces are tilted
+        assert validity["displacement_fraction_of_length"] == pytest.approx(
+            summary["max_displacement_mm"] / validity["modelled_length_mm"], rel=1e-12
+        )
+        beyond = (
+            validity["displacement_fraction_of_length"] > limits["max_displacement_fraction"]
+            or summary["equiv_strain"]["robust_value"] > limits["max_strain"]
+        )
+        assert validity["linear"] == (not beyond) and bool(validity["reasons"]) == beyond
+    # the 30° case bends a 20 cm tube: the robust strain ≫ 1 %, and the table marks its verdict
+    assert not out[30.0][1]["validity"]["linear"]
+    row = table_row(out[30.0][1], 2400.0)
+    assert row["linear_range_exceeded"] and "beyond the elastic range" in row["validity_note"]
+    assert "extrapolated" in verdict(row["strain_criterion_fracture"], row)
+
+
+def test_table3_md_shows_the_papers_numbers_only_beside_rows_with_the_papers_load(cases):
+    cfg, out = cases
+    summaries = [out[0.0][1], {**out[30.0][1], "grf_scenario": "v3_phi30"}]
+    md = markdown({"distal_articular": table3(summaries, 2400.0)}, cfg, 2400.0)
+    assert f"{PAPER_TABLE3[0.0][0]:g}" in md
+    assert f"{PAPER_TABLE3[30.0][0]:g}" not in md  # the 30° row carries another fall's GRF
 
 
 def test_same_inputs_give_byte_identical_outputs(inputs, cases, tmp_path):

@@ -16,7 +16,7 @@ from pipeline.fe import geometry
 
 pytestmark = pytest.mark.e2e
 TABLE = "results/phantom/tables/table3.csv"
-ONLY_FE = ("--allowed-rules", "fe_case", "fe_table3")
+ONLY_FE = ("--allowed-rules", "fe_case", "fe_sensitivity", "fe_table3")
 
 
 @pytest.fixture(scope="module")
@@ -26,9 +26,7 @@ def workdir(tmp_path_factory):
         overrides={"fe": {"phi_arm_deg": [0, 30], "dt_s": 0.002}},
         replace={"datasets": {"phantom": {"phantom": {"seed": 0}}}},
     )
-    points, tets, axes = geometry.curved_tube(
-        outer_radius_mm=10.0, inner_radius_mm=5.0, length_mm=200.0, bow_mm=8.0, size_mm=6.0
-    )
+    points, tets, axes = geometry.radius_like(size_mm=6.0)  # head, neck, bowed shaft, distal flare: every protocol
     n = len(tets)
     mesh_dir = work / "results/phantom/mesh"
     mesh_dir.mkdir(parents=True)
@@ -51,15 +49,41 @@ def workdir(tmp_path_factory):
     return work
 
 
-def test_rules_write_table3_figures_and_paraview_cases(workdir):
+CASES = [f"{protocol}_phi{phi}" for protocol in ("radial_neck", "physiological", "distal_articular") for phi in (0, 30)]
+
+
+def test_rules_write_table3_per_protocol_figures_and_paraview_cases(workdir):
     table = pd.read_csv(workdir / TABLE)
     assert list(table["phi_arm_deg"]) == [0, 30]
+    assert set(table["load_protocol"]) == {"radial_neck"}  # table3.csv: the paper-literal protocol
     assert table["peak_grf_N"].iloc[0] == pytest.approx(2400.0, rel=1e-6)
+    columns = list(table.columns)
+    for protocol in ("physiological", "distal_articular"):
+        other = pd.read_csv(workdir / f"results/phantom/tables/table3_{protocol}.csv")
+        assert set(other["load_protocol"]) == {protocol}
+        assert [c for c in other.columns if not c.startswith("site_")] == [
+            c for c in columns if not c.startswith("site_")
+        ]
+        for name in (f"fig12_von_mises_{protocol}.png", f"fig13_equiv_strain_{protocol}.png"):
+            assert (workdir / "results/phantom/fe/figures" / name).stat().st_size > 10_000
     for name in ("fig12_von_mises.png", "fig13_equiv_strain.png"):
         assert (workdir / "results/phantom/fe/figures" / name).stat().st_size > 10_000
-    for case in ("phi0", "phi30"):
+    for case in CASES:
         assert (workdir / f"results/phantom/fe/{case}/series.pvd").exists()
         assert (workdir / f"logs/phantom/fe_case_{case}.log").exists()
+    md = (workdir / "results/phantom/tables/table3.md").read_text()
+    assert "## Side by side" in md and "## Sensitivity of the radial-neck protocol" in md
+    sensitivity = pd.read_csv(workdir / "results/phantom/tables/radial_neck_sensitivity.csv")
+    assert {(o, n) for o, n in zip(sensitivity["offset_mm"], sensitivity["band_length_mm"])} == {
+        (-5.0, 10.0),
+        (0.0, 10.0),
+        (5.0, 10.0),
+        (0.0, 5.0),
+        (0.0, 20.0),
+    }
+    # the unshifted band of the table is that of the case
+    base = sensitivity[(sensitivity["offset_mm"] == 0) & (sensitivity["band_length_mm"] == 10)]
+    assert base["max_von_mises_MPa"].to_numpy() == pytest.approx(table["static_max_von_mises_MPa"], rel=1e-9)
 
 
 def test_changing_the_fe_config_reruns_exactly_the_fe_cases(workdir):
@@ -81,7 +105,7 @@ def test_bad_fe_config_is_one_line_naming_the_key(workdir):
     proc = run_snakemake(workdir, TABLE, *ONLY_FE, "--keep-going", check=False)
     assert proc.returncode != 0
     assert "config key fe.dt_s: 0.05 s gives 2 steps" in proc.stdout + proc.stderr
-    for case in ("phi0", "phi30"):  # no stale or partial output of any case
+    for case in CASES:  # no stale or partial output of any case
         assert not (workdir / f"results/phantom/fe/{case}/summary.json").exists()
 
 
@@ -91,5 +115,5 @@ def test_per_scenario_protocol_loads_each_case_with_its_own_scenario(workdir):
     config["fe"]["protocol"] = "per_scenario"
     config_path.write_text(yaml.safe_dump(config, sort_keys=False))
     dry = run_snakemake(workdir, TABLE, *ONLY_FE, "-n").stdout
-    assert "results/phantom/fe/v1.5_phi30/summary.json" in dry
+    assert "results/phantom/fe/radial_neck_v1.5_phi30/summary.json" in dry
     assert "results/fall/v1.5_phi30/grf.csv" in dry
