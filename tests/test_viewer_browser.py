@@ -213,9 +213,11 @@ def test_full_page_screenshot(browser_page, tmp_path):
     page, _ = browser_page
     page.select_option("#field", "von_mises_MPa")
     page.select_option("#deform", "auto")
-    page.select_option("#case", "0")
-    page.evaluate("window.viewer.bone.showPeak()")
-    page.evaluate("window.viewer.fall.showPeak()")
+    # the whole-bone cantilever at 15° where there is one (the README's picture), else the first case
+    names = [option.split(" ")[0] for option in page.locator("#case option").all_inner_texts()]
+    shown = next((i for i, name in enumerate(names) if "distal_articular" in name and name.endswith("15")), 0)
+    page.select_option("#case", str(shown))
+    page.evaluate("window.viewer.bone.showPeak(); window.viewer.fall.showPeak(); document.activeElement.blur()")
     shot = tmp_path / "viewer.png"
     page.screenshot(path=str(shot), full_page=True)
     assert shot.stat().st_size > 50_000

@@ -123,7 +123,9 @@ function boneApp(data) {
       min,
       max,
       over,
-      note: over ? `top colour: robust peak of ${c.name}` : "per element (eq. 6.1)",
+      note: over
+        ? `top colour: ${c.peaks[state.field].robust ? "robust peak" : "peak"} of ${c.name}`
+        : "per element (eq. 6.1)",
     });
     $("time-readout").textContent =
       `t = ${(1000 * t).toFixed(1)} ms after hand contact · GRF ${grf.toFixed(0)} N · deformation ×${+scale.toPrecision(2)}`;

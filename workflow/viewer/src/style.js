@@ -28,8 +28,8 @@ select, button { font: inherit; font-size: 13px; padding: 2px 6px; }
 .overlay-label { position: absolute; transform: translate(8px, -50%); font-size: 12px; white-space: nowrap;
   background: rgba(255,255,255,0.7); padding: 0 3px; border-radius: 3px; }
 .overlay-label.end { transform: translate(-50%, -100%); color: #555; }
-.overlay-label.peak-von_mises_MPa { color: #d81b60; font-weight: 600; }
-.overlay-label.peak-equiv_strain { color: #1e88e5; font-weight: 600; }
+.overlay-label.peak-von_mises_MPa { color: #d81b60; font-weight: 600; transform: translate(8px, -115%); }
+.overlay-label.peak-equiv_strain { color: #1e88e5; font-weight: 600; transform: translate(8px, 15%); }
 canvas.plot { width: 100%; height: 150px; display: block; }
 #ct-planes { display: flex; flex-wrap: wrap; gap: 14px; align-items: flex-start; }
 .ct-plane { font-size: 12px; }
