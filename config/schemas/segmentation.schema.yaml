@@ -1,26 +1,103 @@
 $schema: "https://json-schema.org/draft/2020-12/schema"
 description: >
   Segmentation of the radius from the HU volume (docs/mesh.md). A dataset entry may override
-  seed_mm, threshold_hu, distal_end and roi_mm.
+  seed_mm / seed_ras_mm / seed_file, threshold_hu, distal_end and roi_mm. A seed (any of the
+  three) always means "the bone containing this point".
 type: object
 additionalProperties: false
 properties:
+  method:
+    description: "whole_bone: the bone's outer boundary with trabecular ends and canal (hysteresis, local half-maximum edge, gap closing and filling); threshold: the issue-3 method (voxels >= threshold_hu, filled) that cuts thin-walled ends."
+    enum: [whole_bone, threshold]
+    default: whole_bone
   threshold_hu:
-    description: "Bone threshold, HU. Low enough to keep a thin blurred cortex closed, high enough to put the surface at the cortex's half-maximum edge."
+    description: "Cortical bone level, HU: whole_bone grows the bone from voxels above it; threshold keeps the voxels above it."
     type: number
     minimum: -1000
     maximum: 3000
     default: 600
+  low_hu:
+    description: "whole_bone: weakest bone (trabecular ends, thin shell) connected to the cortex, HU; soft tissue is below about 60 HU."
+    type: number
+    minimum: -200
+    maximum: 1000
+    default: 150
+  smoothing_mm:
+    description: "whole_bone: Gaussian sigma of the smoothing before any decision, mm."
+    type: number
+    minimum: 0
+    maximum: 3
+    default: 0.5
+  local_max_mm:
+    description: "whole_bone: radius of the neighbourhood whose brightest bone sets the local half-maximum edge level, mm."
+    type: number
+    exclusiveMinimum: 0
+    maximum: 10
+    default: 2.5
+  seal_mm:
+    description: "whole_bone: closing radius that seals holes in a thin shell before the filling, mm (what it adds outside the bone is removed again)."
+    type: number
+    minimum: 0
+    maximum: 5
+    default: 1.6
+  gap_mm:
+    description: "whole_bone: radius of the black top-hat that finds joint gaps, mm (gaps narrower than twice this)."
+    type: number
+    exclusiveMinimum: 0
+    maximum: 5
+    default: 1.5
+  gap_hu:
+    description: "whole_bone: black top-hat level above which a voxel is a joint gap, HU."
+    type: number
+    exclusiveMinimum: 0
+    maximum: 2000
+    default: 200
+  interior_hu:
+    description: "whole_bone: a bone's interior (watershed marker) is darker than this, HU."
+    type: number
+    minimum: -200
+    maximum: 2000
+    default: 450
+  interior_depth_mm:
+    description: "whole_bone: and deeper than this below the bone's surface, mm."
+    type: number
+    minimum: 0
+    maximum: 10
+    default: 2.0
+  thin_shell_correction:
+    description: "whole_bone: 0 keeps the half-maximum edge; 0.5 peels the outer layer where a sub-voxel shell puts the half maximum outside the bone."
+    type: number
+    minimum: 0
+    maximum: 1
+    default: 0.5
+  stability_delta_hu:
+    description: "Re-segment at threshold_hu + this and warn when the bone's length (> 5 mm) or volume (> 10 %) jumps (a neighbour merged or lost); 0: no check."
+    type: number
+    minimum: 0
+    maximum: 1000
+    default: 100
   select:
-    description: "How the target bone is chosen: auto (largest long bone) or seed (the bone containing seed_mm)."
+    description: "Without a seed: auto finds the radius by anatomy (of the two long bones, the one wider at the wrist) or stops listing the candidates' centroids. A seed always wins; select: seed only insists that one is given."
     enum: [auto, seed]
     default: auto
   seed_mm:
-    description: "A point inside the target bone, patient LPS mm (required with select: seed)."
+    description: "A point inside the target bone in patient LPS mm (DICOM patient coordinates; what 3D Slicer writes in its files)."
     type: [array, "null"]
     items: {type: number, minimum: -10000, maximum: 10000}
     minItems: 3
     maxItems: 3
+    default: null
+  seed_ras_mm:
+    description: "The same point in RAS mm, as 3D Slicer's views and Data Probe show it (x and y of LPS negated)."
+    type: [array, "null"]
+    items: {type: number, minimum: -10000, maximum: 10000}
+    minItems: 3
+    maxItems: 3
+    default: null
+  seed_file:
+    description: "A 3D Slicer point list (.mrk.json) with one control point inside the bone; its coordinateSystem (LPS or RAS) is honoured."
+    type: [string, "null"]
+    minLength: 1
     default: null
   roi_mm:
     description: "Search box [[xmin, xmax], [ymin, ymax], [zmin, zmax]], patient LPS mm (null: the whole volume)."

@@ -41,7 +41,7 @@ rule ct_ingest:
     benchmark:
         "results/benchmarks/{dataset}/ct_ingest.tsv"
     wildcard_constraints:
-        dataset=_dataset_pattern(DATASETS),
+        dataset=_dataset_pattern(DICOM_DATASETS),
     conda:
         "../envs/pipeline.yaml"
     threads: 1
@@ -56,3 +56,28 @@ rule ct_ingest:
         code=script_code("ct_ingest.py"),
     script:
         "../scripts/ct_ingest.py"
+
+
+rule ct_import_volume:
+    # a dataset given as `volume:` (NIfTI or NRRD in HU, e.g. a 3D Slicer export): read by the script from the
+    # config (its path is private, like a dicom_dir) and written in the same form as ct_ingest's outputs
+    output:
+        volume="results/{dataset}/ct/volume.nrrd",
+        metadata="results/{dataset}/ct/metadata.json",
+    log:
+        "logs/{dataset}/ct_import_volume.log",
+    benchmark:
+        "results/benchmarks/{dataset}/ct_import_volume.tsv"
+    wildcard_constraints:
+        dataset=_dataset_pattern(VOLUME_DATASETS),
+    conda:
+        "../envs/pipeline.yaml"
+    threads: 1
+    resources:
+        mem_mb=4000,
+        runtime=10,
+    params:
+        volume_file=lambda w: user_file_fingerprint(w.dataset, "volume"),
+        code=script_code("ct_import_volume.py"),
+    script:
+        "../scripts/ct_import_volume.py"

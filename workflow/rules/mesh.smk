@@ -28,7 +28,10 @@ rule mesh_segment:
         mem_mb=3000,
         runtime=10,
     params:
-        settings=lambda w: json.dumps(segmentation_settings(w.dataset), sort_keys=True),
+        settings=lambda w: segmentation_settings_json(w.dataset),
+        seed_file=lambda w: user_file_fingerprint(w.dataset, "seed_file"),
+        mask_file=lambda w: user_file_fingerprint(w.dataset, "mask"),
+        label=lambda w: config["datasets"][w.dataset].get("label") or 0,
         code=script_code("mesh_segment.py"),
     script:
         "../scripts/mesh_segment.py"
@@ -57,6 +60,37 @@ rule mesh_surface:
         code=script_code("mesh_surface.py"),
     script:
         "../scripts/mesh_surface.py"
+
+
+rule mesh_segment_qc:
+    input:
+        volume=rules.ct_ingest.output.volume,
+        mask=rules.mesh_segment.output.mask,
+        report=rules.mesh_segment.output.report,
+        surface=rules.mesh_surface.output.stl,
+    output:
+        figure=report(
+            "results/{dataset}/segmentation/qc.png",
+            caption="../report/segmentation_qc.rst",
+            category="CT model (paper §6.1)",
+            subcategory="{dataset}",
+        ),
+    log:
+        "logs/{dataset}/mesh_segment_qc.log",
+    benchmark:
+        "results/benchmarks/{dataset}/mesh_segment_qc.tsv"
+    wildcard_constraints:
+        dataset=_dataset_pattern(DATASETS),
+    conda:
+        "../envs/pipeline.yaml"
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=5,
+    params:
+        code=script_code("mesh_segment_qc.py"),
+    script:
+        "../scripts/mesh_segment_qc.py"
 
 
 rule mesh_volume:

@@ -347,6 +347,18 @@ _LOWER_LEG = _Anatomy(
 )
 ANATOMIES = {"forearm": _FOREARM, "lower_leg": _LOWER_LEG}
 
+_ISSUE3_OPTIONS = (
+    "length_mm",
+    "bow_mm",
+    "pixel_mm",
+    "slice_mm",
+    "fov_mm",
+    "joint_gap_mm",
+    "blur_fwhm_mm",
+    "noise_hu",
+    "texture_hu",
+    "distal_end",
+)
 # Hard variants (issue 9): realistic ends everywhere, one more difficulty each. Any option may still be given
 # beside a variant and overrides it.
 _THIN_ENDS = dict(end_cortex_mm=0.5, trabecular_hu_scale=0.6, marrow_hu=-50.0)
@@ -929,6 +941,7 @@ def write_phantom_dataset(
     seed: int = 0,
     transfer_syntax: str = "explicit_vr_little_endian",
     slice_order: str = "ascending",
+    variant: str = "default",
     **options,
 ) -> Phantom:
     """Generate the phantom and write it as a DICOM CT series plus its radius truth labels.
@@ -946,8 +959,10 @@ def write_phantom_dataset(
         A key of :data:`pipeline.ct.dicom_io.TRANSFER_SYNTAXES`.
     slice_order : {"ascending", "descending"}
         File/instance numbering along +z or from the top slice down.
+    variant : str
+        A key of :data:`PHANTOM_VARIANTS`.
     **options
-        :class:`PhantomOptions` fields.
+        :class:`PhantomOptions` fields; one equal to its default does not override the variant's value.
 
     Returns
     -------
@@ -956,8 +971,14 @@ def write_phantom_dataset(
     """
     if slice_order not in ("ascending", "descending"):
         raise ValueError(f"phantom option slice_order must be 'ascending' or 'descending', got {slice_order!r}")
-    phantom = forearm_phantom(seed, **options)
-    entropy = json.dumps({"seed": seed, **dataclasses.asdict(phantom.options)}, sort_keys=True)
+    # The config schema fills every option's default, so an option equal to its default leaves the variant's.
+    defaults = PhantomOptions()
+    options = {k: v for k, v in options.items() if not (hasattr(defaults, k) and getattr(defaults, k) == v)}
+    phantom = forearm_phantom(seed, variant, **options)
+    fields = dataclasses.asdict(phantom.options)
+    # the issue-3 phantom keeps its UIDs: the new options enter the UID entropy only when they differ
+    fields = {k: v for k, v in fields.items() if k in _ISSUE3_OPTIONS or v != getattr(defaults, k)}
+    entropy = json.dumps({"seed": seed, **fields}, sort_keys=True)
     write_ct_series(
         dicom_dir,
         phantom.hu,

@@ -160,3 +160,205 @@ def mm_to_voxel(points_mm: np.ndarray, affine: np.ndarray) -> np.ndarray:
     inverse = np.linalg.inv(np.asarray(affine, float))
     points = np.asarray(points_mm, float)
     return points @ inverse[:3, :3].T + inverse[:3, 3]
+
+
+# ---- User volumes and label maps (NIfTI or NRRD, e.g. 3D Slicer, TotalSegmentator or Mimics exports) ----
+
+_NIFTI_SUFFIXES = (".nii", ".nii.gz")
+_NRRD_SUFFIXES = (".nrrd", ".nhdr")
+#: LPS = diag(−1, −1, 1) · RAS: NIfTI's world frame is RAS.
+_RAS_TO_LPS = np.diag([-1.0, -1.0, 1.0, 1.0])
+
+
+def _kind(path: Path) -> str:
+    name = path.name.lower()
+    if name.endswith(_NIFTI_SUFFIXES):
+        return "nifti"
+    if name.endswith(_NRRD_SUFFIXES):
+        return "nrrd"
+    return ""
+
+
+def read_user_volume(path: str | os.PathLike, key: str = "volume") -> tuple[np.ndarray, np.ndarray]:
+    """Read a 3-D NIfTI (nibabel) or NRRD (pynrrd) image and its voxel → patient LPS-mm affine.
+
+    Parameters
+    ----------
+    path : str or PathLike
+        ``.nii``, ``.nii.gz``, ``.nrrd`` or ``.nhdr``.
+    key : str
+        Config key naming the file in error messages (e.g. ``datasets.leg_01.volume``).
+
+    Returns
+    -------
+    array : numpy.ndarray
+        The image ``[i, j, k]`` (a 4-D file with one volume is squeezed); NIfTI scaling applied.
+    affine : numpy.ndarray
+        4×4 IJK → LPS (mm); a NIfTI's RAS affine (sform, else qform) is converted.
+
+    Raises
+    ------
+    VolumeFormatError
+        Unknown suffix, unreadable file, not 3-D, or no orientation (NIfTI with qform_code and
+        sform_code 0; NRRD without ``space``).
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(f"config key {key}: file {path.name} not found")
+    kind = _kind(path)
+    if kind == "nrrd":
+        try:
+            return read_volume(path)
+        except VolumeFormatError as err:
+            raise VolumeFormatError(f"config key {key}: {str(err).replace(str(path), path.name)}") from err
+    if kind != "nifti":
+        raise VolumeFormatError(f"config key {key}: {path.name}: expected a .nii, .nii.gz, .nrrd or .nhdr file")
+    import nibabel
+
+    try:
+        image = nibabel.load(str(path))
+        header = image.header
+        qform_code, sform_code = int(header["qform_code"]), int(header["sform_code"])
+    except Exception as err:  # nibabel raises several types for a damaged file
+        raise VolumeFormatError(f"config key {key}: {path.name} is not a readable NIfTI file ({err})") from err
+    if qform_code == 0 and sform_code == 0:
+        raise VolumeFormatError(
+            f"config key {key}: {path.name} has no orientation (NIfTI qform_code and sform_code are 0), "
+            "so it cannot be placed in patient space; export it again with its geometry"
+        )
+    affine = image.get_sform() if sform_code > 0 else image.get_qform()
+    array = np.asarray(image.dataobj)
+    if array.ndim == 4 and array.shape[3] == 1:
+        array = array[..., 0]
+    if array.ndim != 3:
+        raise VolumeFormatError(f"config key {key}: {path.name}: expected a 3-D image, got shape {list(array.shape)}")
+    slope, intercept = header.get_slope_inter()
+    if slope not in (None, 1.0) or intercept not in (None, 0.0):
+        array = array * (1.0 if slope is None else slope) + (0.0 if intercept is None else intercept)
+    return array, _check_affine(_RAS_TO_LPS @ np.asarray(affine, float))
+
+
+def _grid_difference(shape_a, affine_a, shape_b, affine_b) -> str:
+    """How two voxel grids differ, in words (empty when they are the same within 1e-3 mm)."""
+    if tuple(shape_a) != tuple(shape_b):
+        return f"size {list(shape_b)} voxels, the CT's is {list(shape_a)}"
+    spacing_a, spacing_b = voxel_spacing_mm(affine_a), voxel_spacing_mm(affine_b)
+    if not np.allclose(spacing_a, spacing_b, atol=1e-3):
+        return f"voxel size {np.round(spacing_b, 4).tolist()} mm, the CT's is {np.round(spacing_a, 4).tolist()} mm"
+    if not np.allclose(affine_a[:3, :3] / spacing_a, affine_b[:3, :3] / spacing_b, atol=1e-4):
+        return "a different orientation of the voxel axes than the CT's"
+    shift = float(np.linalg.norm(affine_a[:3, 3] - affine_b[:3, 3]))
+    if shift > 1e-3:
+        return f"its origin {shift:.3f} mm away from the CT's"
+    return ""
+
+
+def _reorient_to(array: np.ndarray, affine: np.ndarray, shape, target_affine: np.ndarray) -> np.ndarray | None:
+    """``array`` on ``target_affine``'s grid when the two grids are the same up to flipped/permuted axes."""
+    mapping = np.linalg.inv(target_affine) @ affine  # this image's (i, j, k) -> target (i, j, k)
+    rot = mapping[:3, :3]
+    if not np.allclose(np.abs(rot).sum(axis=0), 1.0, atol=1e-4) or not np.allclose(np.abs(rot), np.rint(np.abs(rot))):
+        return None
+    perm = np.argmax(np.abs(rot), axis=0)  # source axis a -> target axis perm[a]
+    if sorted(perm.tolist()) != [0, 1, 2]:
+        return None
+    out = np.transpose(array, np.argsort(perm))
+    for target_axis in range(3):
+        source_axis = int(np.flatnonzero(perm == target_axis)[0])
+        if rot[target_axis, source_axis] < 0:
+            out = np.flip(out, axis=target_axis)
+    if tuple(out.shape) != tuple(shape):
+        return None
+    corner = mapping @ np.array([*(np.where(rot.sum(axis=0) < 0, np.array(array.shape) - 1, 0)), 1.0])
+    if not np.allclose(corner[:3], 0.0, atol=1e-3):
+        return None
+    return np.ascontiguousarray(out)
+
+
+def read_label_map(path: str | os.PathLike, label: int, shape, affine: np.ndarray, key: str = "mask") -> np.ndarray:
+    """One label of a user's label map as a boolean mask on the CT grid.
+
+    The label map must lie on the CT's voxel grid: the same size, voxel size,
+    orientation and origin (within 1e-3 mm), or the same grid stored with
+    flipped or permuted axes (as a NIfTI export of the same series may be).
+
+    Raises
+    ------
+    VolumeFormatError
+        The grid differs (the message says how), or ``label`` is absent (the message lists those present).
+    """
+    path = Path(path)
+    array, mask_affine = read_user_volume(path, key)
+    affine = np.asarray(affine, float)
+    difference = _grid_difference(shape, affine, array.shape, mask_affine)
+    if difference:
+        reoriented = _reorient_to(array, mask_affine, shape, affine)
+        if reoriented is None:
+            raise VolumeFormatError(f"config key {key}: {path.name} is not on the CT's voxel grid: it has {difference}")
+        array = reoriented
+    values = np.rint(array).astype(np.int64)
+    mask = values == int(label)
+    if not mask.any():
+        present = [int(v) for v in np.unique(values) if v != 0]
+        listed = ", ".join(map(str, present[:20])) + (" …" if len(present) > 20 else "")
+        raise VolumeFormatError(
+            f"config key {key.rsplit('.', 1)[0]}.label: label {label} is absent from {path.name} "
+            f"(labels present: {listed or 'none'})"
+        )
+    return mask
+
+
+def import_volume(
+    path: str | os.PathLike, volume_path: str | os.PathLike, metadata_path: str | os.PathLike, dataset: str = ""
+) -> dict:
+    """Ingest a user's NIfTI/NRRD CT (HU) into ``volume.nrrd`` and de-identified ``metadata.json``.
+
+    The metadata holds geometry, the HU range and the pixel checksum only (no
+    header text, file name or folder: NIfTI ``descrip`` and NRRD comments may carry identifiers).
+    """
+    import hashlib
+
+    from pipeline.io import write_json
+
+    key = f"datasets.{dataset}.volume" if dataset else "volume"
+    hu, affine = read_user_volume(path, key)
+    hu = np.asarray(hu, dtype=np.float32)
+    if not np.all(np.isfinite(hu)):
+        raise VolumeFormatError(f"config key {key}: the image holds NaN or infinite values")
+    if float(hu.min()) > -500.0:
+        raise VolumeFormatError(
+            f"config key {key}: the image's minimum is {float(hu.min()):.0f}; a CT in Hounsfield units has air "
+            "near −1000 HU (is it stored without its rescale intercept?)"
+        )
+    metadata = {
+        "source_format": _kind(Path(path)),
+        "size": list(hu.shape),
+        "spacing_mm": voxel_spacing_mm(affine).tolist(),
+        "affine": affine.tolist(),
+        "hu_range": [float(hu.min()), float(hu.max())],
+        "pixel_sha256": hashlib.sha256(np.asarray(hu, dtype="<f4").tobytes(order="F")).hexdigest(),
+    }
+    write_volume(volume_path, hu, affine)
+    write_json(metadata_path, metadata)
+    return metadata
+
+
+def file_fingerprint(path: str | os.PathLike | None) -> str:
+    """SHA-256 of a file's size and modification time (a Snakemake param in place of a private input path).
+
+    Never raises: an absent file gives ``"missing"`` (the stage then reports it); no path gives ``""``.
+
+    Examples
+    --------
+    >>> file_fingerprint("/no/such/file.nii.gz"), file_fingerprint(None)
+    ('missing', '')
+    """
+    import hashlib
+
+    if not path:
+        return ""
+    try:
+        stat = Path(path).stat()
+    except OSError:
+        return "missing"
+    return hashlib.sha256(f"{stat.st_size}:{stat.st_mtime_ns}".encode()).hexdigest()

@@ -1,25 +1,49 @@
-"""Segment one bone (the radius) from a CT volume in Hounsfield units (§6.1).
+"""Segment one whole bone (the radius) from a CT volume in Hounsfield units (§6.1).
 
-Thresholding a forearm CT connects the radius to the ulna and the carpals
-through joint spaces thinner than a voxel, so the thresholded bone is split
-into bones by a marker-controlled watershed before the target is chosen:
-markers are the thresholded bone eroded by ``separation_mm`` (the bridges
-through joints are thinner than the bones' cores), and the flooding follows
-the inverted HU so that neighbouring bones meet in the dark joint gap. The
-target is then filled (marrow canal, cavities) so that the FE model is solid.
+The mask is the bone's outer boundary with its trabecular ends and marrow
+canal included (what Mimics' threshold + "fill" gives), not the set of voxels
+above a cortical threshold: at the ends of an adult long bone the cortex is
+0.3–1.5 mm thick and, at 1 mm voxels, mostly below 600 HU, while the inside is
+trabecular bone at 100–400 HU (``shared/notes/real-ct-facts.md``). A fixed
+600 HU threshold therefore ends the mask in a flat cut across each metaphysis
+(``method: threshold``, kept for comparison). The default ``method: whole_bone``:
+
+1. **Candidate bone** — hysteresis threshold of the lightly smoothed HU: voxels
+   ≥ ``low_hu`` connected to voxels ≥ ``threshold_hu`` (cortex).
+2. **Outer boundary at the local half maximum** — a voxel is bone-edge if it is
+   above the midpoint between the soft tissue (median HU just outside the
+   candidate) and the brightest bone within ``local_max_mm``; so the boundary
+   sits at the half-maximum of a thick shaft cortex and of a thin end shell alike.
+3. **Gap closing and hole filling** — the edge set is closed over
+   ``seal_mm`` (sub-millimetre holes of a thin shell) and filled in 3-D and in
+   every slice; what the closing added on the outside (webs between bones) is
+   removed again, what it enclosed (trabecular interior, marrow) is kept.
+4. **Separating touching bones** — markers are the cortical cores (filled bone
+   ≥ ``separation_hu`` eroded by ``separation_mm``) joined with each bone's
+   interior (below ``interior_hu``, deeper than ``interior_depth_mm``, not in a
+   joint gap); joint gaps are the voxels whose black top-hat over ``gap_mm``
+   exceeds ``gap_hu``. A marker-controlled watershed floods the top-hat, so
+   neighbouring bones meet in a visible joint space, or half-way across a fused one.
+5. **Thin-shell correction** — one outer layer whose HU is below an edge level
+   raised towards the local maximum where the shell is thin (a sub-voxel
+   cortex's half-maximum lies outside the bone) is peeled.
 
 All positions given by the user (seed, ROI) are in patient LPS mm and are
-mapped to voxels with the volume's affine.
+mapped to voxels with the volume's affine; ``seed_ras_mm`` (what 3D Slicer's
+views and Data Probe show) and a Slicer point list (``.mrk.json``) are
+converted to LPS first.
 """
 
 from __future__ import annotations
 
+import json
 import logging
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 from scipy import ndimage as ndi
+from skimage.filters import apply_hysteresis_threshold
 from skimage.segmentation import watershed
 
 from pipeline.ct.volume_io import mm_to_voxel, read_volume, voxel_spacing_mm, voxel_volume_mm3, write_volume
@@ -27,7 +51,12 @@ from pipeline.io import write_json
 
 log = logging.getLogger(__name__)
 
-DATASET_OVERRIDES = ("seed_mm", "threshold_hu", "roi_mm", "distal_end")
+#: Dataset keys that override the segmentation block (the seed keys replace each other as one).
+DATASET_OVERRIDES = ("seed_mm", "seed_ras_mm", "seed_file", "threshold_hu", "roi_mm", "distal_end")
+SEED_KEYS = ("seed_mm", "seed_ras_mm", "seed_file")
+METHODS = ("whole_bone", "threshold")
+#: LPS = diag(-1, -1, 1) · RAS (and back).
+RAS_TO_LPS = np.array([-1.0, -1.0, 1.0])
 
 
 class SegmentationError(ValueError):
@@ -43,17 +72,26 @@ class Segmentation:
     mask : numpy.ndarray of bool
         The solid target bone, same shape as the HU volume.
     n_bones : int
-        Number of separate bones found above the threshold.
+        Number of separate bones (labels) found.
     touches_edge : bool
         True when the mask reaches the border of the volume (the bone is cut).
+    labels : numpy.ndarray of int32 or None
+        Every bone found (0 background), same shape as the volume.
+    target : int
+        The label of the selected bone in ``labels``.
+    selection : dict
+        How the bone was chosen (``seed`` or ``anatomy`` with the measured widths).
     """
 
     mask: np.ndarray
     n_bones: int
     touches_edge: bool
+    labels: np.ndarray | None = None
+    target: int = 0
+    selection: dict = field(default_factory=dict)
 
 
-def with_dataset_overrides(block: dict, dataset: dict | None) -> dict:
+def with_dataset_overrides(block: dict, dataset: dict | None, name: str | None = None) -> dict:
     """Return ``block`` with the per-dataset values that override it.
 
     Parameters
@@ -63,18 +101,92 @@ def with_dataset_overrides(block: dict, dataset: dict | None) -> dict:
     dataset : dict or None
         The dataset's entry in ``config["datasets"]``; of its keys, those in
         :data:`DATASET_OVERRIDES` that also exist in ``block`` and are not
-        None replace the block's values.
+        None replace the block's values. A seed given by the dataset (any of
+        :data:`SEED_KEYS`) replaces the block's seed whatever its kind.
+    name : str, optional
+        Dataset name; with it, ``seed_key`` records which config key the seed
+        came from (for error messages).
 
     Examples
     --------
     >>> with_dataset_overrides({"threshold_hu": 400, "seed_mm": None}, {"threshold_hu": 300})
     {'threshold_hu': 300, 'seed_mm': None}
     """
+    dataset = dataset or {}
     merged = dict(block)
+    if any(dataset.get(key) is not None for key in SEED_KEYS):
+        for key in SEED_KEYS:
+            if key in merged:
+                merged[key] = None
     for key in DATASET_OVERRIDES:
-        if key in merged and (dataset or {}).get(key) is not None:
+        if key in merged and dataset.get(key) is not None:
             merged[key] = dataset[key]
+    if name is not None and "seed_mm" in merged:
+        given = [key for key in SEED_KEYS if merged.get(key) is not None]
+        from_dataset = any(dataset.get(key) is not None for key in SEED_KEYS)
+        prefix = f"datasets.{name}." if from_dataset else "segmentation."
+        merged["seed_key"] = prefix + (given[0] if given else "seed_mm")
     return merged
+
+
+def read_slicer_point(path: str | Path, key: str = "seed_file") -> np.ndarray:
+    """The single control point of a 3D Slicer markups file (``.mrk.json``), in patient LPS mm.
+
+    Slicer writes the point's ``position`` in the file's ``coordinateSystem``
+    (``LPS`` since Slicer 4.11, ``RAS`` in older files); both are accepted and
+    returned as LPS.
+
+    Raises
+    ------
+    SegmentationError
+        Not a markups file, no or several control points, or an unknown coordinate system.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise SegmentationError(f"config key {key}: file {path.name} not found")
+    try:
+        doc = json.loads(path.read_text())
+        markups = doc["markups"]
+    except (ValueError, KeyError, TypeError) as err:
+        raise SegmentationError(f"config key {key}: {path.name} is not a 3D Slicer markups (.mrk.json) file") from err
+    points = [(m, p) for m in markups for p in m.get("controlPoints", [])]
+    if len(points) != 1:
+        raise SegmentationError(
+            f"config key {key}: {path.name} holds {len(points)} control points; place exactly one inside the bone"
+        )
+    markup, point = points[0]
+    system = str(markup.get("coordinateSystem", "LPS")).upper()
+    if system not in ("LPS", "RAS"):
+        raise SegmentationError(f"config key {key}: {path.name} has coordinateSystem {system!r}; expected LPS or RAS")
+    position = np.asarray(point.get("position", []), float)
+    if position.shape != (3,) or not np.all(np.isfinite(position)):
+        raise SegmentationError(f"config key {key}: {path.name}: the control point has no 3-D position")
+    return position * RAS_TO_LPS if system == "RAS" else position
+
+
+def resolve_seed(settings: dict) -> tuple[np.ndarray | None, str]:
+    """The seed point in patient LPS mm (or None) and the config key it came from.
+
+    ``seed_mm`` is LPS (DICOM patient coordinates, what Slicer writes in its
+    files), ``seed_ras_mm`` is RAS (what Slicer's views and Data Probe show: x
+    and y negated), ``seed_file`` a Slicer point list.
+
+    Examples
+    --------
+    >>> resolve_seed({"seed_mm": None, "seed_ras_mm": [10.0, -20.0, 30.0], "seed_file": None})
+    (array([-10.,  20.,  30.]), 'segmentation.seed_ras_mm')
+    """
+    given = [key for key in SEED_KEYS if settings.get(key) is not None]
+    prefix = settings.get("seed_key", "segmentation.seed_mm").rsplit(".", 1)[0]
+    if len(given) > 1:
+        raise SegmentationError(f"config key {prefix}.{given[1]}: give one of {', '.join(SEED_KEYS)}, not several")
+    if not given:
+        return None, settings.get("seed_key", "segmentation.seed_mm")
+    key = f"{prefix}.{given[0]}"
+    if given[0] == "seed_file":
+        return read_slicer_point(settings["seed_file"], key), key
+    point = np.asarray(settings[given[0]], float)
+    return (point * RAS_TO_LPS if given[0] == "seed_ras_mm" else point), key
 
 
 def roi_box_mask(shape: tuple[int, int, int], affine: np.ndarray, roi_mm) -> np.ndarray:
@@ -197,41 +309,368 @@ def elongation(mask: np.ndarray, spacing_mm: np.ndarray) -> float:
     return float(np.sqrt(eig[0] / max(eig[1], 1e-12)))
 
 
-def _select_label(labels, n, affine, spacing_mm, select, seed_mm, min_elongation):
-    if select == "seed":
-        if seed_mm is None:
-            raise SegmentationError("config key segmentation.seed_mm: required when segmentation.select is 'seed'")
-        ijk = np.rint(mm_to_voxel(np.asarray(seed_mm, float), affine)).astype(int)
-        inside = np.all(ijk >= 0) and np.all(ijk < labels.shape)
-        if not inside or labels[tuple(ijk)] == 0:
-            raise SegmentationError(
-                f"config key segmentation.seed_mm: point {list(seed_mm)} mm is not inside any bone "
-                "(above segmentation.threshold_hu)"
-            )
-        return int(labels[tuple(ijk)])
-    for label in range(1, n + 1):
-        if elongation(labels == label, spacing_mm) >= min_elongation:
-            return label
-    raise SegmentationError(
-        f"config key segmentation.select: no long bone found (no region with elongation ≥ {min_elongation}); "
-        "give segmentation.seed_mm and select: seed"
+def ball_footprint(radius_mm: float, spacing_mm: np.ndarray) -> np.ndarray:
+    """Boolean ball of ``radius_mm`` on an anisotropic voxel grid (at least the centre voxel).
+
+    Examples
+    --------
+    >>> ball_footprint(1.0, np.array([1.0, 1.0, 1.5])).shape
+    (3, 3, 1)
+    """
+    n = np.maximum(np.floor(radius_mm / np.asarray(spacing_mm, float) + 1e-9).astype(int), 0)
+    grid = np.ogrid[tuple(slice(-m, m + 1) for m in n)]
+    distance2 = sum((g * s) ** 2 for g, s in zip(grid, spacing_mm))
+    return distance2 <= radius_mm**2 + 1e-9
+
+
+def _soft_tissue_hu(hs: np.ndarray, candidate: np.ndarray, spacing_mm: np.ndarray) -> float:
+    """Median HU of the shell 3–5 mm outside the candidate bone (soft tissue), clipped to −150…100 HU.
+
+    Measured on every second voxel along each axis: a robust level, not a contour.
+    """
+    sub = candidate[::2, ::2, ::2]
+    distance = ndi.distance_transform_edt(~sub, sampling=2 * np.asarray(spacing_mm, float))
+    ring = (distance > 3.0) & (distance <= 5.0)
+    values = hs[::2, ::2, ::2][ring]
+    return float(np.clip(np.median(values), -150.0, 100.0)) if values.size else 0.0
+
+
+def _edge_levels(hs, candidate, spacing_mm, local_max_mm, thin_shell_correction):
+    """Local half-maximum edge level and its thin-shell-corrected version (HU), and the soft-tissue level.
+
+    The half maximum is ``soft + 0.5 (local max − soft)``. Where the local
+    maximum is well below the bone's cortical level (a shell thinner than the
+    blur), the corrected level moves towards the local maximum by
+    ``thin_shell_correction × (1 − contrast ratio)``.
+    """
+    soft = _soft_tissue_hu(hs, candidate, spacing_mm)
+    local_max = ndi.maximum_filter(
+        np.where(candidate, hs, np.float32(-1000.0)), footprint=ball_footprint(local_max_mm, spacing_mm)
     )
+    half = soft + 0.5 * (local_max - soft)
+    cortical = float(np.percentile(hs[candidate], 99))
+    ratio = np.clip((local_max - soft) / max(cortical - soft, 1.0), 0.0, 1.0)
+    strict = soft + (1.0 - thin_shell_correction * ratio) * (local_max - soft)
+    return half, strict, soft
 
 
-def segment_bone(
+def _seal_and_fill(edge: np.ndarray, spacing_mm: np.ndarray, seal_mm: float) -> np.ndarray:
+    """Close the edge set over ``seal_mm``, fill it, and drop what the closing added on the outside."""
+    if seal_mm <= 0:
+        return fill_solid(edge)
+    footprint = ball_footprint(seal_mm, spacing_mm)
+    pad = max(footprint.shape) // 2 + 1
+    closed = ndi.binary_closing(np.pad(edge, pad), footprint)[pad:-pad, pad:-pad, pad:-pad]
+    filled = fill_solid(closed)
+    near_outside = ndi.binary_dilation(np.pad(~filled, 1, constant_values=True), footprint)[1:-1, 1:-1, 1:-1]
+    return filled & ~(closed & ~edge & near_outside)
+
+
+def whole_bone_labels(
     hu: np.ndarray,
     affine: np.ndarray,
     *,
-    threshold_hu: float,
-    select: str = "auto",
-    seed_mm=None,
-    roi_mm=None,
+    threshold_hu: float = 600.0,
+    low_hu: float = 150.0,
+    smoothing_mm: float = 0.5,
+    local_max_mm: float = 2.5,
+    seal_mm: float = 1.6,
+    gap_mm: float = 1.5,
+    gap_hu: float = 200.0,
+    interior_hu: float = 450.0,
+    interior_depth_mm: float = 2.0,
     separation_hu: float = 900.0,
     separation_mm: float = 1.5,
-    min_elongation: float = 3.0,
-    closing_iterations: int = 1,
-    opening_iterations: int = 1,
-) -> Segmentation:
+    thin_shell_correction: float = 0.5,
+    min_marker_mm3: float = 20.0,
+) -> tuple[np.ndarray, dict]:
+    """Every bone of a (cropped) HU volume as a solid label, trabecular ends and canal included.
+
+    Parameters
+    ----------
+    hu : numpy.ndarray
+        CT volume ``[i, j, k]``, HU (already cropped to the bones).
+    affine : numpy.ndarray
+        4×4 IJK→LPS (mm) affine (only its voxel sizes are used).
+    threshold_hu, low_hu : float
+        Hysteresis levels, HU: cortical bone seeds and the weakest bone connected to them.
+    smoothing_mm : float
+        Gaussian σ of the smoothing before any decision, mm.
+    local_max_mm : float
+        Radius of the neighbourhood whose brightest bone sets the local edge level, mm.
+    seal_mm : float
+        Closing radius that seals holes in a thin shell before filling, mm.
+    gap_mm, gap_hu : float
+        Black top-hat radius (mm) and level (HU) above which a voxel is a joint gap.
+    interior_hu, interior_depth_mm : float
+        A bone's interior (marker) is darker than ``interior_hu`` and deeper than ``interior_depth_mm``.
+    separation_hu, separation_mm : float
+        Cortical core markers: filled bone ≥ ``separation_hu`` eroded by ``separation_mm``.
+    thin_shell_correction : float
+        0: no correction; 0.5: the outer layer of a sub-voxel shell is peeled where it is below
+        the corrected edge level (see :func:`_edge_levels`).
+    min_marker_mm3 : float
+        Smaller markers are dropped (noise), mm³.
+
+    Returns
+    -------
+    labels : numpy.ndarray of int32
+        0 background, 1..n one label per bone (not ordered).
+    info : dict
+        ``soft_tissue_hu`` and ``markers``.
+    """
+    spacing = voxel_spacing_mm(affine)
+    hs = ndi.gaussian_filter(hu.astype(np.float32), smoothing_mm / spacing)
+    candidate = apply_hysteresis_threshold(hs, low_hu, threshold_hu)
+    if not candidate.any():
+        return np.zeros(hu.shape, np.int32), {"soft_tissue_hu": None, "markers": 0}
+    half, strict, soft = _edge_levels(hs, candidate, spacing, local_max_mm, thin_shell_correction)
+    edge = candidate & (hs >= np.maximum(half, low_hu))
+    del half
+    solid = _seal_and_fill(edge, spacing, seal_mm)
+    # joint gaps: narrow valleys between brighter bone (black top-hat), below the edge level
+    tophat = ndi.grey_closing(hs, footprint=ball_footprint(gap_mm, spacing)) - hs
+    gap = (tophat >= gap_hu) & (hs < strict)
+    solid &= ~gap
+    depth = ndi.distance_transform_edt(np.pad(solid, 1), sampling=spacing)[1:-1, 1:-1, 1:-1]
+    interior = solid & (hs < interior_hu) & (tophat < gap_hu) & (depth > interior_depth_mm)
+    del depth
+    cores = fill_solid(solid & (hs >= separation_hu))
+    cores = ndi.distance_transform_edt(cores, sampling=spacing) > separation_mm
+    markers, n = ndi.label(cores | interior)
+    sizes = np.bincount(markers.ravel(), minlength=n + 1)
+    too_small = sizes * voxel_volume_mm3(affine) < min_marker_mm3
+    too_small[0] = False
+    markers[too_small[markers]] = 0
+    labels = watershed(tophat, markers, mask=solid).astype(np.int32)
+    del tophat, markers
+    if thin_shell_correction > 0:
+        bone = labels > 0
+        outer = bone & ~ndi.binary_erosion(np.pad(bone, 1), ndi.generate_binary_structure(3, 1))[1:-1, 1:-1, 1:-1]
+        labels[outer & (hs < strict)] = 0
+    return labels, {"soft_tissue_hu": soft, "markers": int(n - too_small.sum())}
+
+
+def principal_axis(mask: np.ndarray, affine: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Centroid (LPS mm) and unit long axis (first principal direction) of a mask's voxel centres."""
+    points = np.argwhere(mask) @ np.asarray(affine, float)[:3, :3].T + np.asarray(affine, float)[:3, 3]
+    centroid = points.mean(axis=0)
+    _, vectors = np.linalg.eigh(np.cov((points - centroid).T))
+    axis = vectors[:, -1]
+    return centroid, axis / np.linalg.norm(axis)
+
+
+def mask_length_mm(mask: np.ndarray, affine: np.ndarray, axis: np.ndarray | None = None) -> float:
+    """Extent (mm) of a mask's voxel centres along ``axis`` (default: its own principal axis)."""
+    if not mask.any():
+        return 0.0
+    centroid, own = principal_axis(mask, affine)
+    axis = own if axis is None else np.asarray(axis, float) / np.linalg.norm(axis)
+    points = np.argwhere(mask) @ np.asarray(affine, float)[:3, :3].T + np.asarray(affine, float)[:3, 3]
+    s = (points - centroid) @ axis
+    return float(s.max() - s.min())
+
+
+def _end_area_mm2(mask, affine, axis, origin, s_lo, s_hi, end_fraction=0.15):
+    """Largest cross-section area (mm²) of a mask within ``end_fraction`` of [s_lo, s_hi] from each end."""
+    points = np.argwhere(mask) @ np.asarray(affine, float)[:3, :3].T + np.asarray(affine, float)[:3, 3]
+    s = (points - origin) @ axis
+    bin_mm = float(voxel_spacing_mm(affine).max())
+    voxel_mm3 = voxel_volume_mm3(affine)
+    band = end_fraction * (s_hi - s_lo)
+    areas = []
+    for lo, hi in ((s.min(), s.min() + band), (s.max() - band, s.max())):
+        inside = s[(s >= lo) & (s <= hi)]
+        counts = np.bincount(((inside - lo) / bin_mm).astype(int)) if inside.size else np.zeros(1)
+        areas.append(float(counts.max() * voxel_mm3 / bin_mm))
+    return areas
+
+
+def _describe(candidates, labels, affine):
+    voxel_mm3 = voxel_volume_mm3(affine)
+    parts = []
+    for label in candidates:
+        centroid, _ = principal_axis(labels == label, affine)
+        volume_cm3 = (labels == label).sum() * voxel_mm3 / 1000.0
+        parts.append(f"[{centroid[0]:.1f}, {centroid[1]:.1f}, {centroid[2]:.1f}] ({volume_cm3:.0f} cm³)")
+    return "; ".join(parts)
+
+
+def select_by_anatomy(
+    labels: np.ndarray, affine: np.ndarray, min_elongation: float = 3.0, distal_end: str = "auto"
+) -> tuple[int, dict]:
+    """The radius among the bones found, by anatomy rather than size.
+
+    Of the two longest long bones (elongation ≥ ``min_elongation``), the radius
+    is the one wider at the wrist, the ulna the one wider at the elbow. The
+    wrist is the ``distal_end`` slice end when it is given, else the end with
+    more small bones (the carpals) beyond it. With a single long bone, that is
+    the one.
+
+    Raises
+    ------
+    SegmentationError
+        No long bone; or the rule cannot decide (the message lists the
+        candidates' centroids in patient LPS mm, to paste into ``seed_mm``).
+    """
+    affine = np.asarray(affine, float)
+    spacing = voxel_spacing_mm(affine)
+    ids, sizes = np.unique(labels[labels > 0], return_counts=True)
+    long_bones = []
+    for label, size in zip(ids, sizes):
+        if size >= 0.01 * sizes.sum() and elongation(labels == label, spacing) >= min_elongation:
+            long_bones.append((mask_length_mm(labels == label, affine), int(label)))
+    if not long_bones:
+        raise SegmentationError(
+            f"config key segmentation.select: no long bone found (no region with elongation ≥ {min_elongation}); "
+            "give segmentation.seed_mm (a point inside the bone)"
+        )
+    long_bones.sort(reverse=True)
+    if len(long_bones) == 1:
+        return long_bones[0][1], {"rule": "only long bone"}
+    a, b = long_bones[0][1], long_bones[1][1]
+    pair = (labels == a) | (labels == b)
+    origin, axis = principal_axis(pair, affine)
+    pts = np.argwhere(pair) @ affine[:3, :3].T + affine[:3, 3]
+    s_pair = (pts - origin) @ axis
+    s_lo, s_hi = float(s_pair.min()), float(s_pair.max())
+    area = {lab: _end_area_mm2(labels == lab, affine, axis, origin, s_lo, s_hi) for lab in (a, b)}
+    # which end is the wrist: the configured slice end, or the end with the small bones beyond it
+    small = {0: 0.0, 1: 0.0}
+    voxel_mm3 = voxel_volume_mm3(affine)
+    for label in ids:
+        if label in (a, b):
+            continue
+        centroid, _ = principal_axis(labels == label, affine)
+        s = float((centroid - origin) @ axis)
+        if s < s_lo + 0.1 * (s_hi - s_lo):
+            small[0] += (labels == label).sum() * voxel_mm3
+        elif s > s_hi - 0.1 * (s_hi - s_lo):
+            small[1] += (labels == label).sum() * voxel_mm3
+    slice_dir = affine[:3, 2] / np.linalg.norm(affine[:3, 2])
+    if distal_end in ("first_slice", "last_slice"):
+        high_is_last = float(axis @ slice_dir) > 0
+        wrist = 1 if (distal_end == "last_slice") == high_is_last else 0
+        how = f"distal_end {distal_end}"
+    elif max(small.values()) > 0 and min(small.values()) <= 0.5 * max(small.values()):
+        wrist = 1 if small[1] > small[0] else 0
+        how = "small bones (carpals) beyond that end"
+    else:
+        wrist = None
+        how = "no end has clearly more small bones beyond it and distal_end is auto"
+    record = {
+        "rule": "wider at the wrist",
+        "wrist_from": how,
+        "end_areas_mm2": {str(lab): [round(x, 1) for x in area[lab]] for lab in (a, b)},
+    }
+    if wrist is not None:
+        elbow = 1 - wrist
+        radius, ulna = (a, b) if area[a][wrist] >= area[b][wrist] else (b, a)
+        wider_at_wrist = area[radius][wrist] >= 1.2 * area[ulna][wrist]
+        ulna_wider_at_elbow = area[ulna][elbow] >= area[radius][elbow]
+        if wider_at_wrist and ulna_wider_at_elbow:
+            return radius, record
+        how = "the bone wider at the wrist is not also narrower at the elbow"
+    raise SegmentationError(
+        f"config key segmentation.select: auto cannot tell the radius from the other long bone ({how}); "
+        f"candidates' centroids in patient LPS mm: {_describe([a, b], labels, affine)}; "
+        "set the dataset's seed_mm to the radius's"
+    )
+
+
+def _select_label(labels, affine, settings) -> tuple[int, dict]:
+    seed, key = resolve_seed(settings)
+    if seed is None:
+        if settings.get("select") == "seed":
+            raise SegmentationError(
+                "config key segmentation.seed_mm: required when segmentation.select is 'seed' "
+                "(or give seed_ras_mm or seed_file)"
+            )
+        return select_by_anatomy(labels, affine, settings["min_elongation"], settings.get("distal_end", "auto"))
+    ijk = np.rint(mm_to_voxel(seed, affine)).astype(int)
+    label = int(labels[tuple(ijk)]) or _enclosing_label(labels, ijk, affine)
+    if label == 0:
+        raise SegmentationError(
+            f"config key {key}: point {[round(float(x), 2) for x in seed]} mm (LPS) is not inside any bone "
+            f"({settings['_seed_hu']:.0f} HU there: soft tissue or air)"
+        )
+    return label, {"rule": "seed", "seed_lps_mm": [float(x) for x in seed], "seed_key": key}
+
+
+def _enclosing_label(labels: np.ndarray, ijk: np.ndarray, affine: np.ndarray, reach_mm: float = 20.0) -> int:
+    """The bone whose filled mask contains voxel ``ijk`` (a seed in a canal or gap the filling closes), else 0."""
+    reach = np.ceil(reach_mm / voxel_spacing_mm(affine)).astype(int)
+    box = tuple(slice(max(c - r, 0), min(c + r + 1, n)) for c, r, n in zip(ijk, reach, labels.shape))
+    local = labels[box]
+    at = tuple(c - b.start for c, b in zip(ijk, box))
+    for label in np.unique(local[local > 0]):
+        if fill_solid(local == label)[at]:
+            return int(label)
+    return 0
+
+
+def threshold_labels(hu, affine, *, threshold_hu, separation_hu=900.0, separation_mm=1.5) -> np.ndarray:
+    """The issue-3 method (``method: threshold``): bones above ``threshold_hu``, filled, split by a watershed on −HU."""
+    solid = fill_solid(hu >= threshold_hu)
+    return separate_bones(hu, solid, voxel_spacing_mm(affine), separation_hu, separation_mm)
+
+
+WHOLE_BONE_KEYS = (
+    "low_hu",
+    "smoothing_mm",
+    "local_max_mm",
+    "seal_mm",
+    "gap_mm",
+    "gap_hu",
+    "interior_hu",
+    "interior_depth_mm",
+    "separation_hu",
+    "separation_mm",
+    "thin_shell_correction",
+)
+
+
+def find_bones(hu: np.ndarray, affine: np.ndarray, s: dict) -> tuple[np.ndarray, int, dict, tuple]:
+    """Every bone of the volume as labels (``s`` is a full settings dict); also the count, info and work box."""
+    affine = np.asarray(affine, float)
+    threshold_hu = s["threshold_hu"]
+    bone = hu >= threshold_hu
+    if s.get("roi_mm") is not None:
+        bone &= roi_box_mask(hu.shape, affine, s["roi_mm"])
+    if not bone.any():
+        where = " inside segmentation.roi_mm" if s.get("roi_mm") is not None else ""
+        raise SegmentationError(
+            f"config key segmentation.threshold_hu: no voxel ≥ {threshold_hu} HU{where} "
+            f"(volume range {float(hu.min()):.0f}..{float(hu.max()):.0f} HU)"
+        )
+    # Work in the bounding box of the bone (plus the reach of the filters): a full-field CT is mostly air.
+    margin = s["closing_iterations"] + 2
+    if s["method"] == "whole_bone":
+        margin += int(np.ceil(max(s["local_max_mm"], 5.0) / voxel_spacing_mm(affine).min()))
+    box = bounding_box(bone, margin=margin)
+    offset = np.eye(4)
+    offset[:3, 3] = [b.start for b in box]
+    sub = hu[box]
+    if s["method"] == "whole_bone":
+        sub_labels, info = whole_bone_labels(
+            sub, affine, threshold_hu=threshold_hu, **{k: s[k] for k in WHOLE_BONE_KEYS}
+        )
+    else:
+        sub_labels = threshold_labels(
+            sub, affine, threshold_hu=threshold_hu, separation_hu=s["separation_hu"], separation_mm=s["separation_mm"]
+        )
+        info = {}
+    if s.get("roi_mm") is not None:
+        sub_labels[~roi_box_mask(sub.shape, affine @ offset, s["roi_mm"])] = 0
+    labels = np.zeros(hu.shape, np.int32)
+    labels[box] = sub_labels
+    n = int(len(np.unique(sub_labels[sub_labels > 0])))
+    if n == 0:
+        raise SegmentationError(f"config key segmentation.threshold_hu: no bone found at {threshold_hu} HU")
+    return labels, n, info, box
+
+
+def segment_bone(hu: np.ndarray, affine: np.ndarray, settings: dict | None = None, **overrides) -> Segmentation:
     """Segment the target bone as a solid mask.
 
     Parameters
@@ -240,62 +679,127 @@ def segment_bone(
         CT volume ``[i, j, k]`` in HU.
     affine : numpy.ndarray
         4×4 IJK→LPS (mm) affine.
-    threshold_hu : float
-        Bone threshold (HU).
-    select : {"auto", "seed"}
-        ``auto`` takes the largest elongated bone; ``seed`` the bone containing ``seed_mm``.
-    seed_mm : sequence of 3 float, optional
-        A point inside the target bone (patient LPS mm).
-    roi_mm : sequence, optional
-        ``[[xmin, xmax], [ymin, ymax], [zmin, zmax]]`` (LPS mm): only voxels in this box are considered.
-    separation_hu, separation_mm : float
-        Marker threshold (HU) and erosion depth (mm), see :func:`separate_bones`.
-    min_elongation : float
-        For ``auto``: smallest ratio of the first to the second principal
-        standard deviation for a bone to count as a long bone.
-    closing_iterations, opening_iterations : int
-        Voxels of morphological closing and opening of the target, see :func:`clean_topology`.
+    settings : dict, optional
+        The ``segmentation`` block (schema defaults filled; see
+        ``config/schemas/segmentation.schema.yaml``); keyword ``overrides``
+        replace its keys (e.g. ``threshold_hu=400, seed_mm=[...]``). Keys:
+        ``method`` (``whole_bone`` | ``threshold``), ``threshold_hu``, the
+        whole-bone levels (:data:`WHOLE_BONE_KEYS`), ``select``, a seed
+        (``seed_mm`` LPS, ``seed_ras_mm`` RAS or ``seed_file`` .mrk.json),
+        ``roi_mm``, ``min_elongation``, ``distal_end``, ``closing_iterations``, ``opening_iterations``.
 
     Raises
     ------
     SegmentationError
-        Nothing above the threshold, no long bone, or a seed outside any bone.
+        Nothing above the threshold, no long bone, a seed outside the volume
+        or in soft tissue/air, or an undecidable ``select: auto``.
     """
-    spacing_mm = voxel_spacing_mm(affine)
-    if seed_mm is not None:
-        ijk = np.rint(mm_to_voxel(np.asarray(seed_mm, float), affine))
+    s = {**DEFAULT_SETTINGS, **(settings or {}), **overrides}
+    affine = np.asarray(affine, float)
+    seed, key = resolve_seed(s)
+    if seed is not None:
+        ijk = np.rint(mm_to_voxel(seed, affine))
         if np.any(ijk < 0) or np.any(ijk >= hu.shape):
             raise SegmentationError(
-                f"config key segmentation.seed_mm: point {list(seed_mm)} mm is outside the CT volume"
+                f"config key {key}: point {[round(float(x), 2) for x in seed]} mm (LPS) is outside the CT volume"
             )
-    bone = hu >= threshold_hu
-    if roi_mm is not None:
-        bone &= roi_box_mask(hu.shape, affine, roi_mm)
-    if not bone.any():
-        where = " inside segmentation.roi_mm" if roi_mm is not None else ""
-        raise SegmentationError(
-            f"config key segmentation.threshold_hu: no voxel ≥ {threshold_hu} HU{where} "
-            f"(volume range {float(hu.min()):.0f}..{float(hu.max()):.0f} HU)"
-        )
-    # Work in the bounding box of the bone (plus the closing's reach): a full-field CT is mostly air.
-    box = bounding_box(bone, margin=closing_iterations + 2)
-    offset = np.eye(4)
-    offset[:3, 3] = [b.start for b in box]
-    labels = separate_bones(hu[box], fill_solid(bone[box]), spacing_mm, separation_hu, separation_mm)
-    n = int(labels.max())
-    target = _select_label(labels, n, np.asarray(affine, float) @ offset, spacing_mm, select, seed_mm, min_elongation)
+        s["_seed_hu"] = float(hu[tuple(ijk.astype(int))])
+    labels, n, info, box = find_bones(hu, affine, s)
+    target, selection = _select_label(labels, affine, s)
+    selection.update(info)
     mask = np.zeros(hu.shape, bool)
-    mask[box] = clean_topology(labels == target, closing_iterations, opening_iterations)
+    mask[box] = clean_topology(labels[box] == target, s["closing_iterations"], s["opening_iterations"])
     if not mask.any():
         raise SegmentationError(
             "config key segmentation.opening_iterations: the opening removed the whole bone; lower it"
         )
-    edge = np.zeros(mask.shape, bool)
-    edge[[0, -1], :, :] = edge[:, [0, -1], :] = edge[:, :, [0, -1]] = True
-    touches = bool((mask & edge).any())
+    touches = touches_volume_edge(mask)
     if touches:
         log.warning("the segmented bone touches the edge of the CT volume: the model is cut there")
-    return Segmentation(mask=mask, n_bones=n, touches_edge=touches)
+    return Segmentation(mask=mask, n_bones=n, touches_edge=touches, labels=labels, target=target, selection=selection)
+
+
+def touches_volume_edge(mask: np.ndarray) -> bool:
+    """True when a mask has a voxel on a face of its volume."""
+    return bool(mask[[0, -1], :, :].any() or mask[:, [0, -1], :].any() or mask[:, :, [0, -1]].any())
+
+
+DEFAULT_SETTINGS = {
+    "method": "whole_bone",
+    "threshold_hu": 600.0,
+    "low_hu": 150.0,
+    "smoothing_mm": 0.5,
+    "local_max_mm": 2.5,
+    "seal_mm": 1.6,
+    "gap_mm": 1.5,
+    "gap_hu": 200.0,
+    "interior_hu": 450.0,
+    "interior_depth_mm": 2.0,
+    "thin_shell_correction": 0.5,
+    "select": "auto",
+    "seed_mm": None,
+    "seed_ras_mm": None,
+    "seed_file": None,
+    "roi_mm": None,
+    "separation_hu": 900.0,
+    "separation_mm": 1.5,
+    "min_elongation": 3.0,
+    "closing_iterations": 1,
+    "opening_iterations": 1,
+    "distal_end": "auto",
+    "stability_delta_hu": 100.0,
+}
+
+
+def stability_check(hu, affine, settings: dict, seg: Segmentation) -> dict:
+    """Re-segment at neighbouring settings and compare the bone's length and volume.
+
+    A bone that merges with a neighbour (the carpals through the radiocarpal
+    joint) at one setting and not at the next is the signature of an unstable
+    choice: the length or volume jumps. The references are the same method at
+    ``threshold_hu + stability_delta_hu`` and, for ``method: threshold``, the
+    whole-bone method (which does not depend on a cortical threshold). In each,
+    the bone is the one that overlaps the selected mask most.
+
+    Returns
+    -------
+    dict
+        ``length_mm``, ``volume_mm3``, ``references`` (one entry per reference:
+        ``setting``, ``length_mm``, ``volume_mm3``) and ``jump`` (a reference's
+        length differs by > 5 mm or its volume by > 10 %).
+    """
+    delta = float(settings.get("stability_delta_hu") or 0.0)
+    voxel_mm3 = voxel_volume_mm3(affine)
+    length = mask_length_mm(seg.mask, affine)
+    volume = float(seg.mask.sum() * voxel_mm3)
+    result = {"length_mm": round(length, 2), "volume_mm3": round(volume, 1), "references": [], "jump": False}
+    if delta <= 0:
+        return result
+    references = [
+        (f"threshold_hu {settings['threshold_hu'] + delta:g}", {"threshold_hu": settings["threshold_hu"] + delta})
+    ]
+    if settings["method"] == "threshold":
+        references.append(("method whole_bone", {"method": "whole_bone"}))
+    for name, change in references:
+        entry = {"setting": name}
+        try:
+            other, _, _, _ = find_bones(hu, affine, {**settings, **change})
+        except SegmentationError as err:
+            entry["error"] = str(err)
+            result["references"].append(entry)
+            result["jump"] = True
+            continue
+        overlap = np.bincount(other[seg.mask], minlength=int(other.max()) + 1)
+        overlap[0] = 0
+        neighbour = clean_topology(
+            other == int(np.argmax(overlap)), settings["closing_iterations"], settings["opening_iterations"]
+        )
+        n_length, n_volume = mask_length_mm(neighbour, affine), float(neighbour.sum() * voxel_mm3)
+        entry.update(length_mm=round(n_length, 2), volume_mm3=round(n_volume, 1))
+        result["references"].append(entry)
+        if abs(n_length - length) > 5.0 or abs(n_volume / max(volume, 1e-9) - 1.0) > 0.10:
+            result["jump"] = True
+    return result
 
 
 def dice(a: np.ndarray, b: np.ndarray) -> float:
@@ -308,23 +812,30 @@ def dice(a: np.ndarray, b: np.ndarray) -> float:
 def segmentation_report(seg: Segmentation, affine: np.ndarray, settings: dict, truth: np.ndarray | None) -> dict:
     """Summary of a segmentation for ``report.json``.
 
-    Returns voxel count, volume (mm³), the settings used, the number of bones,
-    the edge flag and, when a ground-truth mask is given, Dice and the
-    relative volume error (segmented / true − 1).
+    Returns voxel count, volume (mm³), length along the mask's principal axis
+    (mm), the settings used, the number of bones, the edge flag, how the bone
+    was chosen and, when a ground-truth mask is given, Dice, the relative
+    volume error (segmented / true − 1) and the length error (mm).
     """
     voxel_mm3 = voxel_volume_mm3(affine)
     voxels = int(seg.mask.sum())
     report = {
         "voxels": voxels,
         "volume_mm3": voxels * voxel_mm3,
+        "length_mm": mask_length_mm(seg.mask, affine),
         "n_bones_found": seg.n_bones,
         "touches_volume_edge": seg.touches_edge,
-        "settings": settings,
+        "selection": seg.selection,
+        "settings": {k: v for k, v in settings.items() if not k.startswith("_") and k != "seed_file"},
     }
     if truth is not None:
-        true_voxels = int(np.asarray(truth, bool).sum())
+        truth = np.asarray(truth, bool)
+        true_voxels = int(truth.sum())
         report["dice"] = dice(seg.mask, truth)
         report["volume_error"] = voxels / true_voxels - 1.0 if true_voxels else None
+        if true_voxels:
+            _, axis = principal_axis(truth, affine)
+            report["length_error_mm"] = mask_length_mm(seg.mask, affine, axis) - mask_length_mm(truth, affine, axis)
     return report
 
 
@@ -334,8 +845,11 @@ def run_segmentation(
     report_out: str | Path,
     settings: dict,
     truth: str | Path | None = None,
+    user_mask: str | Path | None = None,
+    user_label: int | None = None,
+    mask_key: str = "mask",
 ) -> dict:
-    """Stage entry point: segment ``volume`` (NRRD) and write the mask and report.
+    """Stage entry point: segment ``volume`` (NRRD), or take the user's label map, and write the mask and report.
 
     Parameters
     ----------
@@ -346,28 +860,71 @@ def run_segmentation(
     settings : dict
         The ``segmentation`` block with dataset overrides applied.
     truth : path, optional
-        Ground-truth label volume (1 = radius) for Dice and volume error.
+        Ground-truth label volume (1 = radius) for Dice, volume and length error.
+    user_mask : path, optional
+        A label map (NIfTI or NRRD: 3D Slicer, TotalSegmentator, Mimics) on the CT's grid; label
+        ``user_label`` of it replaces the segmentation.
+    mask_key : str
+        Config key of ``user_mask`` for error messages (``datasets.<name>.mask``).
     """
+    from pipeline.ct.volume_io import read_label_map
+    from pipeline.mesh.segmentation_qc import end_checks
+
     hu, affine = read_volume(volume)
-    seg = segment_bone(
-        hu,
-        affine,
-        threshold_hu=settings["threshold_hu"],
-        select=settings["select"],
-        seed_mm=settings["seed_mm"],
-        roi_mm=settings["roi_mm"],
-        separation_hu=settings["separation_hu"],
-        separation_mm=settings["separation_mm"],
-        min_elongation=settings["min_elongation"],
-        closing_iterations=settings["closing_iterations"],
-        opening_iterations=settings["opening_iterations"],
-    )
+    s = {**DEFAULT_SETTINGS, **settings}
+    if user_mask:
+        mask = read_label_map(user_mask, user_label, hu.shape, affine, key=mask_key)
+        labels = mask.astype(np.int32)
+        seg = Segmentation(
+            mask=mask,
+            n_bones=1,
+            touches_edge=touches_volume_edge(mask),
+            labels=labels,
+            target=1,
+            selection={"rule": "user label map", "label": int(user_label)},
+        )
+        if seg.touches_edge:
+            log.warning("the given mask touches the edge of the CT volume: the model is cut there")
+        stability = None
+    else:
+        seg = segment_bone(hu, affine, s)
+        stability = stability_check(hu, affine, s, seg)
+        if stability.get("jump"):
+            log.warning(
+                "the bone's length/volume jump against a neighbouring setting (%.1f mm, %.0f mm³ here; %s): "
+                "a neighbouring bone may be merged or lost; check the QC figure and consider roi_mm or another "
+                "threshold_hu",
+                stability["length_mm"],
+                stability["volume_mm3"],
+                "; ".join(
+                    f"{r['setting']}: {r.get('length_mm', '-')} mm, {r.get('volume_mm3', '-')} mm³"
+                    for r in stability["references"]
+                ),
+            )
     truth_mask = None
     if truth:
         labels, _ = read_volume(truth)
         truth_mask = labels == 1
-    report = segmentation_report(seg, affine, settings, truth_mask)
-    log.info("segmented %d voxels (%.0f mm³), %d bones found", report["voxels"], report["volume_mm3"], seg.n_bones)
+    report = segmentation_report(seg, affine, s, truth_mask)
+    report["stability"] = stability
+    report["end_checks"] = end_checks(seg.mask, hu, affine, seg.labels, low_hu=s["low_hu"])
+    for end in report["end_checks"]["ends"]:
+        if end["cut_plane"]:
+            log.warning(
+                "the mask ends in a flat cut at its %s end (cross-section %.0f %% of the median, %.0f %% bone-like "
+                "voxels beyond it): part of the bone is probably lost; check the QC figure, lower threshold_hu "
+                "or use method whole_bone",
+                end["end"],
+                100 * end["tip_area_ratio"],
+                100 * end["bone_beyond_fraction"],
+            )
+    log.info(
+        "segmented %d voxels (%.0f mm³, %.1f mm long), %d bones found",
+        report["voxels"],
+        report["volume_mm3"],
+        report["length_mm"],
+        seg.n_bones,
+    )
     write_volume(mask_out, seg.mask.astype(np.uint8), affine)
     write_json(report_out, report)
     return report

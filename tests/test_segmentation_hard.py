@@ -1,0 +1,154 @@
+"""Whole-bone segmentation on the hard phantom variants (issue 9): ends kept, bones separated, right bone chosen.
+
+Ground truth is each phantom's label volume (voxels more than half inside the bone). Targets of the
+issue on every variant: Dice ≥ 0.95, volume within 3 %, bone length within 2 mm. The length target is
+met on the default and oblique phantoms only (measured in docs/mesh.md): at 1–1.5 mm slices the
+sub-voxel end plate and the joint space beyond it put one to three extra slices at an end; those
+variants are held to the measured bound here and the 2 mm target is a strict xfail.
+"""
+
+from __future__ import annotations
+
+import logging
+import re
+from functools import cache
+
+import numpy as np
+import pytest
+
+from pipeline.ct.phantom import forearm_phantom
+from pipeline.mesh.segmentation import SegmentationError, dice, mask_length_mm, principal_axis, segment_bone
+from pipeline.mesh.segmentation_qc import end_checks
+
+# Test-size versions: the forearm variants at full size (1–3 s each); the lower leg shortened to 240 mm.
+VARIANTS = {
+    "default": {},
+    "thin_ends": {},
+    "narrow_joints": {},
+    "blurred_noisy": {},
+    "partial_volume": {"length_mm": 160.0},
+    "big_ulna": {},
+    "oblique": {},
+    "lower_leg": {"length_mm": 240.0, "fov_mm": 120.0},
+}
+# |length error| bound per variant, mm (measured + one slice of margin where the 2 mm target is not met)
+LENGTH_BOUND_MM = {name: 2.0 for name in VARIANTS} | {
+    "thin_ends": 6.0,
+    "narrow_joints": 7.5,
+    "blurred_noisy": 6.0,
+    "partial_volume": 6.0,
+    "big_ulna": 6.0,
+    "lower_leg": 6.0,
+}
+
+
+@cache
+def variant(name: str):
+    return forearm_phantom(0, variant=name, **VARIANTS[name])
+
+
+def centre_seed(p, label=1):
+    """A point inside the bone of ``label``: its voxel nearest the centroid, in patient LPS mm."""
+    idx = np.argwhere(p.labels == label)
+    nearest = idx[np.argmin(np.linalg.norm(idx - idx.mean(axis=0), axis=1))]
+    return (p.affine @ [*nearest, 1.0])[:3].tolist()
+
+
+@cache
+def segmented(name: str, method: str = "whole_bone"):
+    p = variant(name)
+    seed = centre_seed(p) if name == "lower_leg" or method == "threshold" else None
+    return segment_bone(p.hu, p.affine, method=method, seed_mm=seed)
+
+
+def length_error_mm(mask, p):
+    _, axis = principal_axis(p.labels == 1, p.affine)
+    return mask_length_mm(mask, p.affine, axis) - mask_length_mm(p.labels == 1, p.affine, axis)
+
+
+@pytest.mark.parametrize("name", list(VARIANTS))
+def test_whole_bone_matches_the_ground_truth_on_every_variant(name):
+    p, seg = variant(name), segmented(name)
+    truth = p.labels == 1
+    assert dice(seg.mask, truth) >= 0.95
+    assert abs(seg.mask.sum() / truth.sum() - 1) <= 0.03
+    assert abs(length_error_mm(seg.mask, p)) <= LENGTH_BOUND_MM[name]
+    # touching bones stay separated: < 1 % of the mask belongs to another bone
+    assert np.sum(seg.mask & (p.labels >= 2)) <= 0.01 * truth.sum()
+    assert not any(end["cut_plane"] for end in end_checks(seg.mask, p.hu, p.affine, seg.labels)["ends"])
+
+
+@pytest.mark.parametrize("name", [n for n, bound in LENGTH_BOUND_MM.items() if bound > 2.0])
+@pytest.mark.xfail(strict=True, reason="2 mm length target not met: one to three extra slices at a thin end plate")
+def test_length_within_2_mm(name):
+    assert abs(length_error_mm(segmented(name).mask, variant(name))) <= 2.0
+
+
+def test_old_threshold_method_cuts_the_thin_ends_and_the_check_flags_it():
+    """The issue's failure, reproduced: 600 HU ends the mask in flat cuts across both metaphyses."""
+    p = variant("thin_ends")
+    old, new = segmented("thin_ends", "threshold"), segmented("thin_ends")
+    truth = p.labels == 1
+    assert old.mask.sum() / truth.sum() - 1 < -0.25 and length_error_mm(old.mask, p) < -30.0
+    flags = [end["cut_plane"] for end in end_checks(old.mask, p.hu, p.affine, old.labels)["ends"]]
+    assert flags == [True, True]
+    assert abs(length_error_mm(new.mask, p)) <= LENGTH_BOUND_MM["thin_ends"]  # the new method keeps both ends
+
+
+def test_auto_finds_the_radius_by_anatomy_not_size():
+    p, seg = variant("big_ulna"), segmented("big_ulna")
+    assert (p.labels == 2).sum() > 1.3 * (p.labels == 1).sum()  # the ulna is the larger bone
+    assert dice(seg.mask, p.labels == 1) >= 0.95
+    assert seg.selection["rule"] == "wider at the wrist"
+
+
+def test_auto_that_cannot_decide_lists_the_candidates_centroids():
+    """On the lower leg the wider bone (tibia) is wider at both ends: no forearm anatomy, so stop."""
+    p = variant("lower_leg")
+    with pytest.raises(SegmentationError, match=r"^config key segmentation.select: auto cannot tell") as err:
+        segment_bone(p.hu, p.affine)
+    assert "\n" not in str(err.value)
+    centroids = [list(map(float, c)) for c in re.findall(r"\[(-?[\d.]+), (-?[\d.]+), (-?[\d.]+)\]", str(err.value))]
+    true_centroid = np.argwhere(p.labels == 1).mean(axis=0) @ p.affine[:3, :3].T + p.affine[:3, 3]
+    assert min(np.linalg.norm(np.array(c) - true_centroid) for c in centroids) < 3.0
+    # pasting that centroid into seed_mm selects the tibia
+    seg = segment_bone(p.hu, p.affine, seed_mm=min(centroids, key=lambda c: np.linalg.norm(c - true_centroid)))
+    assert dice(seg.mask, p.labels == 1) >= 0.95
+
+
+def test_seed_in_soft_tissue_names_the_key_and_the_hu_there():
+    p = variant("default")
+    soft = np.argwhere((p.labels == 0) & (p.hu > 20) & (p.hu < 80))[0]
+    seed = (p.affine @ [*soft, 1.0])[:3].tolist()
+    with pytest.raises(SegmentationError, match=r"^config key datasets.ct1.seed_mm: .* not inside any bone \(\d+ HU"):
+        segment_bone(p.hu, p.affine, seed_mm=seed, seed_key="datasets.ct1.seed_mm")
+
+
+def test_seed_in_the_marrow_canal_or_a_trabecular_end_is_inside_the_bone():
+    p = variant("thin_ends")
+    whole = segmented("thin_ends").mask
+    for region in ((p.labels == 1) & (p.hu < -20), (p.labels == 1) & (p.hu > 100) & (p.hu < 250)):
+        point = np.argwhere(region & whole)[0]
+        seg = segment_bone(p.hu, p.affine, seed_mm=(p.affine @ [*point, 1.0])[:3].tolist())
+        assert np.array_equal(seg.mask, whole)
+
+
+def test_threshold_neighbour_jump_is_the_carpal_merge_signature(tmp_path, caplog):
+    """Issue 15: the threshold method at 250 HU merges the carpals into the radius (249 mm instead of 241)."""
+    from pipeline.ct.volume_io import write_volume
+    from pipeline.mesh.segmentation import DEFAULT_SETTINGS, run_segmentation
+
+    p = variant("default")
+    write_volume(tmp_path / "ct.nrrd", p.hu, p.affine)
+    settings = {**DEFAULT_SETTINGS, "method": "threshold", "threshold_hu": 250.0, "seed_mm": centre_seed(p)}
+    with caplog.at_level(logging.WARNING, logger="pipeline.mesh.segmentation"):
+        report = run_segmentation(tmp_path / "ct.nrrd", tmp_path / "m.nrrd", tmp_path / "r.json", settings)
+    stability = report["stability"]
+    references = {r["setting"]: r for r in stability["references"]}
+    assert stability["jump"] and set(references) == {"threshold_hu 350", "method whole_bone"}
+    # the carpals stay merged at 350 HU too; the whole-bone radius is ≥ 5 mm shorter
+    assert stability["length_mm"] - references["method whole_bone"]["length_mm"] > 5.0
+    assert "jump against a neighbouring setting" in caplog.text
+    # the default method on the same phantom is stable
+    report = run_segmentation(tmp_path / "ct.nrrd", tmp_path / "m2.nrrd", tmp_path / "r2.json", DEFAULT_SETTINGS)
+    assert not report["stability"]["jump"]
