@@ -9,6 +9,7 @@ from pipeline.fe.protocols import PAPER_LITERAL, table3_name
 from pipeline.codeversion import script_code_version
 from pipeline.ct.dicom_io import dicom_folder_fingerprint
 from pipeline.clean import stale_outputs
+from pipeline.ct.volume_io import file_fingerprint
 from pipeline.mesh.segmentation import with_dataset_overrides
 
 
@@ -55,6 +56,9 @@ def grf_csv(scenario):
 
 DATASETS = sorted(config["datasets"])
 PHANTOM_DATASETS = [name for name in DATASETS if "phantom" in config["datasets"][name]]
+# datasets given as a NIfTI/NRRD volume (rule ct_import_volume) and those read from DICOM (rule ct_ingest)
+VOLUME_DATASETS = [name for name in DATASETS if "volume" in config["datasets"][name]]
+DICOM_DATASETS = [name for name in DATASETS if name not in VOLUME_DATASETS]
 
 
 def _dataset_pattern(names):
@@ -97,8 +101,26 @@ def truth_labels(wildcards):
 
 
 def segmentation_settings(dataset):
-    """The segmentation block with the dataset's overrides (seed_mm, threshold_hu, distal_end, roi_mm)."""
-    return with_dataset_overrides(config["segmentation"], config["datasets"][dataset])
+    """The segmentation block with the dataset's overrides (seed, threshold_hu, distal_end, roi_mm)."""
+    return with_dataset_overrides(
+        config["segmentation"], config["datasets"][dataset], dataset
+    )
+
+
+def segmentation_settings_json(dataset):
+    """Param of mesh_segment: the settings, with a seed_file's (private) path replaced by a marker."""
+    settings = segmentation_settings(dataset)
+    if settings.get("seed_file"):
+        settings["seed_file"] = "<seed_file>"
+    return json.dumps(settings, sort_keys=True)
+
+
+def user_file_fingerprint(dataset, key):
+    """Param in place of a user file (volume, mask, seed_file) as input: its path may name the patient and
+    Snakemake records inputs; the script reads the path from the config."""
+    entry = config["datasets"][dataset]
+    path = entry.get(key) or (config["segmentation"].get(key) if key == "seed_file" else None)
+    return file_fingerprint(path)
 
 
 # ---- FE (fe.smk) ----
@@ -199,6 +221,7 @@ def ct_targets():
 def mesh_targets():
     return [
         *expand(rules.mesh_segment.output.report, dataset=DATASETS),
+        *expand(rules.mesh_segment_qc.output.figure, dataset=DATASETS),
         *expand(rules.mesh_volume.output.quality, dataset=DATASETS),
         *expand(rules.mesh_volume.output.axes, dataset=DATASETS),
         *expand(rules.mesh_materials.output, dataset=DATASETS),
