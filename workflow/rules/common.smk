@@ -119,7 +119,9 @@ def user_file_fingerprint(dataset, key):
     """Param in place of a user file (volume, mask, seed_file) as input: its path may name the patient and
     Snakemake records inputs; the script reads the path from the config."""
     entry = config["datasets"][dataset]
-    path = entry.get(key) or (config["segmentation"].get(key) if key == "seed_file" else None)
+    path = entry.get(key) or (
+        config["segmentation"].get(key) if key == "seed_file" else None
+    )
     return file_fingerprint(path)
 
 
