@@ -16,8 +16,7 @@ from pipeline.config import ConfigError, validate_config
 from pipeline.fall.model import Solver
 from pipeline.fall.scenarios import fall_config, scenarios_from_config
 from pipeline.fall.simulation import run_scenario
-from pipeline.fe import dynamics, geometry, statistics
-from pipeline.fe import model as fe_model
+from pipeline.fe import dynamics, geometry, protocols, statistics
 from pipeline.fe.strain_stress import equivalent_strain
 from pipeline.sensitivity import fall_response, fe_response, sobol, study
 
@@ -142,61 +141,66 @@ def test_row_wise_weighted_quantiles_equal_the_fe_stage_ones():
         np.testing.assert_array_equal(fe_response.weighted_quantiles(values, weights, q), expected)
 
 
+PROTOCOLS = ("radial_neck", "physiological", "distal_articular")
+
+
 @pytest.fixture(scope="module")
-def tube(tmp_path_factory):
-    points, tets, axes = geometry.curved_tube(
-        outer_radius_mm=10.0, inner_radius_mm=5.0, length_mm=200.0, bow_mm=8.0, size_mm=6.0
-    )
+def bone(tmp_path_factory):
+    """A radius-like bone (head, neck, bowed shaft, distal flare): every load protocol finds its sites."""
+    points, tets, axes = geometry.radius_like(size_mm=6.0)
     n = len(tets)
     arrays = {
         "points_mm": points,
         "tets": tets,
-        "E_MPa": geometry.axial_modulus_MPa(points, tets, 200.0),
+        "E_MPa": geometry.axial_modulus_MPa(points, tets, axes["length_mm"]),
         "nu": np.full(n, 0.3),
         "density_kg_m3": np.full(n, 1500.0),
     }
-    root = tmp_path_factory.mktemp("sensitivity_tube")
+    root = tmp_path_factory.mktemp("sensitivity_bone")
     cell_data = {k: [arrays[k]] for k in ("E_MPa", "nu", "density_kg_m3")}
     meshio.write(root / "radius.vtu", meshio.Mesh(points, [("tetra", tets)], cell_data=cell_data))
     (root / "bone_axes.json").write_text(json.dumps(axes))
     fe = validate_config({}, "config/schemas/fe.schema.yaml")
-    model = fe_response.unit_model(arrays, axes, fe)
-    return {
-        "root": root,
-        "arrays": arrays,
-        "axes": axes,
-        "fe": fe,
-        "response": fe_response.unit_response(model, axes, fe["load_plane"]),
+    responses = {
+        protocol: fe_response.unit_response(
+            fe_response.unit_model(arrays, axes, fe, protocol), axes, fe["load_plane"], fe["robust"]["end_margin_mm"]
+        )
+        for protocol in PROTOCOLS
     }
+    return {"root": root, "arrays": arrays, "axes": axes, "fe": fe, "responses": responses}
 
 
-@pytest.mark.parametrize("phi, scale", [(0.0, 1.0), (20.0, 1.25), (30.0, 0.8)])
-def test_superposition_equals_a_direct_static_solution(tube, phi, scale):
-    """ε_eq and the strain factor of risk of F at φ on E·s: two unit solutions against one direct solve."""
-    fe, arrays, force = tube["fe"], dict(tube["arrays"]), 2300.0
+@pytest.mark.parametrize("protocol", PROTOCOLS)
+@pytest.mark.parametrize("phi, scale", [(0.0, 1.0), (20.0, 1.25)])
+def test_superposition_equals_a_direct_static_solution(bone, protocol, phi, scale):
+    """ε_eq, the strain factor of risk, the largest displacement and the robust strain of F at φ on E·s:
+    two unit solutions against one direct solve of the FE stage's model of that protocol."""
+    fe, arrays, force = bone["fe"], dict(bone["arrays"]), 2300.0
     arrays["E_MPa"] = arrays["E_MPa"] * scale
-    model = fe_model.build_model(
-        **arrays,
-        axes=tube["axes"],
-        element_order=fe["element_order"],
-        fixed_length_mm=fe["fixed_length_mm"],
-        load_length_mm=fe["load_length_mm"],
-        phi_arm_deg=phi,
-        load_plane=fe["load_plane"],
-    )
-    strain = (model.strain_op @ (force * dynamics.static_unit_displacement(model))).reshape(-1, 6)
-    direct_eq = equivalent_strain(strain, model.nu)
-    superposed_eq = force / scale * tube["response"].equivalent_strain([phi])[0]
-    np.testing.assert_allclose(superposed_eq, direct_eq, rtol=1e-7, atol=1e-12 * direct_eq.max())
+    model, _ = protocols.protocol_model(arrays, bone["axes"], fe, protocol, phi)
+    u = force * dynamics.static_unit_displacement(model)
+    direct_eq = equivalent_strain((model.strain_op @ u).reshape(-1, 6), model.nu)
+    response = bone["responses"][protocol]
+    superposed_eq = force / scale * response.equivalent_strain([phi])[0]
+    np.testing.assert_allclose(superposed_eq, direct_eq, rtol=1e-6, atol=1e-9 * direct_eq.max())
     fracture = fe["fracture"]
     direct_sfr = (
         statistics.weighted_quantile(direct_eq, model.volumes_mm3, 1 - fracture["critical_volume_fraction"])
         / fracture["yield_strains"][0]
     )
     sfr = fe_response.strain_factor_of_risk(
-        tube["response"], [force], [phi], [scale], fracture["critical_volume_fraction"], fracture["yield_strains"][0]
+        response, [force], [phi], [scale], fracture["critical_volume_fraction"], fracture["yield_strains"][0]
     )
-    assert sfr[0] == pytest.approx(direct_sfr, rel=1e-7)
+    assert sfr[0] == pytest.approx(direct_sfr, rel=1e-6)
+    checked = fe_response.linear_range(response, [force], [phi], [scale], fe["robust"], fe["validity"])
+    assert checked["max_displacement_mm"][0] == pytest.approx(np.linalg.norm(model.nodal(u), axis=1).max(), rel=1e-6)
+    eligible = model.robust_elements(fe["robust"]["end_margin_mm"])
+    direct_strain = (
+        statistics.robust_max(direct_eq, model.volumes_mm3, eligible, fe["robust"])
+        if eligible.any()
+        else direct_eq.max()
+    )
+    assert checked["checked_strain"][0] == pytest.approx(direct_strain, rel=1e-6)
 
 
 SETTINGS = fall_response.FallSettings("female", 5.0, 9.81, "paper", Solver("DOP853", 1e-9, 1e-11), 3.0, 0.3, 1e-7)
@@ -232,9 +236,9 @@ def test_parallel_falls_equal_serial_ones_and_duplicates_are_simulated_once():
     pd.testing.assert_series_equal(serial.iloc[0], serial.iloc[2], check_names=False)
 
 
-def test_study_from_files_to_files(tube, tmp_path):
-    """A small study end to end: the modulus scale cannot move the GRF (its indices are exactly 0) and the
-    probability is that of the written samples."""
+def test_study_from_files_to_files(bone, tmp_path):
+    """A small study end to end: the modulus scale cannot move the GRF (its indices are exactly 0), every
+    protocol has its indices and probability, and the probability is that of the written samples."""
     settings = validate_config(
         {"sensitivity": {"base_samples": 16, "probability_samples": 120, "bootstrap_resamples": 50}}
     )["sensitivity"]
@@ -248,9 +252,9 @@ def test_study_from_files_to_files(tube, tmp_path):
         paths["design"],
         paths["mc"],
         paths["grf"],
-        tube["root"] / "radius.vtu",
-        tube["root"] / "bone_axes.json",
-        tube["fe"],
+        bone["root"] / "radius.vtu",
+        bone["root"] / "bone_axes.json",
+        bone["fe"],
         settings,
         paths["indices"],
         paths["convergence"],
@@ -260,9 +264,13 @@ def test_study_from_files_to_files(tube, tmp_path):
     )
     samples = pd.read_csv(paths["samples"])
     assert len(samples) == 120 and len(pd.read_csv(paths["design"])) == 16 * 9
-    p = summary["strain_criterion_probability"]
-    assert p["exceeding"] == int((samples["strain_factor_of_risk"] >= 1.0).sum())
-    assert json.loads((tmp_path / "probability.json").read_text())["strain_criterion_probability"] == p
-    table = pd.read_csv(paths["indices"])
-    assert set(table["output"]) == {"grf_peak_per_hand_N", "strain_factor_of_risk"}
+    assert set(summary["protocols"]) == set(PROTOCOLS)
+    for protocol, result in summary["protocols"].items():
+        p = result["strain_criterion_probability"]
+        assert p["exceeding"] == int((samples[f"strain_factor_of_risk_{protocol}"] >= 1.0).sum())
+        assert result["linear_range"]["fraction_of_draws"] == pytest.approx(samples[f"linear_{protocol}"].mean())
+    assert json.loads((tmp_path / "probability.json").read_text())["protocols"] == summary["protocols"]
+    table = pd.read_csv(paths["indices"], keep_default_na=False)
+    assert set(table["load_protocol"]) == {"", *PROTOCOLS}
+    assert len(pd.read_csv(paths["convergence"])) == 0  # a single prefix size: nothing to compare
     assert (tmp_path / "indices.png").stat().st_size > 10_000

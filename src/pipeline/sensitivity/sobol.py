@@ -112,16 +112,19 @@ def indices(
 
 
 def convergence(table: pd.DataFrame) -> pd.DataFrame:
-    """Largest change of S1 and ST per output between each prefix size and its double."""
+    """Largest change of S1 and ST per output (and ``load_protocol``, if a column) between each prefix size
+    and its double."""
+    keys = [key for key in ("output", "load_protocol") if key in table]
     rows = []
-    for output, group in table.groupby("output", sort=False):
+    for values, group in table.groupby(keys, sort=False, dropna=False):
+        values = values if isinstance(values, tuple) else (values,)
         sizes = sorted(group["base_samples"].unique())
         for small, large in zip(sizes[:-1], sizes[1:]):
             a = group[group["base_samples"] == small].set_index("input")
             b = group[group["base_samples"] == large].set_index("input")
             rows.append(
                 {
-                    "output": output,
+                    **dict(zip(keys, values)),
                     "from_base_samples": int(small),
                     "to_base_samples": int(large),
                     "max_change_S1": float((b["S1"] - a["S1"]).abs().max()),
@@ -130,7 +133,8 @@ def convergence(table: pd.DataFrame) -> pd.DataFrame:
                     "max_conf_ST": float(b["ST_conf"].max()),
                 }
             )
-    return pd.DataFrame(rows)
+    columns = [*keys, "from_base_samples", "to_base_samples", "max_change_S1", "max_change_ST"]
+    return pd.DataFrame(rows, columns=[*columns, "max_conf_S1", "max_conf_ST"])
 
 
 def uniform_samples(prob: dict, n: int, seed: int) -> np.ndarray:

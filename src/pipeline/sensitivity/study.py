@@ -2,8 +2,9 @@
 
 1. :func:`run_fall_study` (once): the Saltelli design and an independent Monte Carlo sample of the seven
    inputs, the peak GRF per hand of every row, and its Sobol' indices.
-2. :func:`run_fe_study` (per dataset): the strain factor of risk of the same rows on the dataset's radius,
-   its Sobol' indices, the probability that it reaches 1 (the strain criterion) and the bar chart.
+2. :func:`run_fe_study` (per dataset): the strain factor of risk of the same rows on the dataset's radius under
+   each load protocol of ``fe.load_protocols``, its Sobol' indices, the probability that it reaches 1 (the
+   strain criterion), the share of falls within the linear range, and the bar chart.
 """
 
 from __future__ import annotations
@@ -117,6 +118,85 @@ def run_fall_study(
     return table
 
 
+def _protocol_study(design, draws, arrays, axes, fe, settings, prob, protocol, source):
+    """Indices, probability and linear-range share of one load protocol; adds its SFR columns in place."""
+    started = time.perf_counter()
+    model = fe_response.unit_model(arrays, axes, fe, protocol, source=source)
+    assembled = time.perf_counter()
+    response = fe_response.unit_response(model, axes, fe["load_plane"], fe["robust"]["end_margin_mm"])
+    del model
+    LOG.info(
+        "%s: unit responses of %d elements: assembly %.1f s, factorisation and 2 solves %.1f s",
+        protocol,
+        response.info["n_elements"],
+        assembled - started,
+        response.info["solve_s"],
+    )
+    fracture = fe["fracture"]
+    column = f"{SFR_OUTPUT}_{protocol}"
+    evaluated = time.perf_counter()
+    for table in (design, draws):
+        table[column] = fe_response.strain_factor_of_risk(
+            response,
+            table[GRF_OUTPUT].to_numpy(),
+            table["phi_arm_deg"].to_numpy(),
+            table["modulus_scale"].to_numpy(),
+            fracture["critical_volume_fraction"],
+            fracture["yield_strains"][0],
+        )
+    evaluated = time.perf_counter() - evaluated
+    linear = fe_response.linear_range(
+        response,
+        draws[GRF_OUTPUT].to_numpy(),
+        draws["phi_arm_deg"].to_numpy(),
+        draws["modulus_scale"].to_numpy(),
+        fe["robust"],
+        fe["validity"],
+    )
+    draws[f"linear_{protocol}"] = linear["linear"]
+    table = sobol.indices(
+        prob,
+        design[column].to_numpy(),
+        SFR_OUTPUT,
+        prefix_sizes(settings["base_samples"]),
+        settings["bootstrap_resamples"],
+        settings["confidence_level"],
+        settings["seed"],
+    )
+    table.insert(1, "load_protocol", protocol)
+    sfr = draws[column].to_numpy()
+    fails = sfr >= 1.0
+    quantiles = np.quantile(sfr, [0.05, 0.5, 0.95])
+    summary = {
+        "strain_criterion_probability": sobol.exceedance_probability(sfr, 1.0, settings["confidence_level"]),
+        "strain_factor_of_risk_quantiles": {"p05": quantiles[0], "p50": quantiles[1], "p95": quantiles[2]},
+        "linear_range": {
+            "fraction_of_draws": float(linear["linear"].mean()),
+            "fraction_of_fractures_beyond": float((fails & ~linear["linear"]).sum() / max(int(fails.sum()), 1)),
+            "limits": fe["validity"],
+        },
+        "n_elements": response.info["n_elements"],
+        "n_dofs": response.info["n_dofs"],
+        "cost_s": {
+            "assembly": assembled - started,
+            "unit_solves": response.info["solve_s"],
+            "strain_factor_of_risk_all_samples": evaluated,
+            "total": time.perf_counter() - started,
+        },
+    }
+    p = summary["strain_criterion_probability"]
+    LOG.info(
+        "%s: P(strain factor of risk >= 1) = %.4f [%.4f, %.4f] from %d draws, %.1f %% of them in the linear range",
+        protocol,
+        p["probability"],
+        p["ci_low"],
+        p["ci_high"],
+        p["samples"],
+        100 * summary["linear_range"]["fraction_of_draws"],
+    )
+    return table, summary
+
+
 def run_fe_study(
     design_csv: str | Path,
     monte_carlo_csv: str | Path,
@@ -131,7 +211,7 @@ def run_fe_study(
     probability_json: str | Path,
     figure_png: str | Path,
 ) -> dict:
-    """Strain factor of risk of every sample on one dataset, its indices and the fracture probability.
+    """Strain factor of risk of every sample on one dataset, per load protocol: indices and fracture probability.
 
     Parameters
     ----------
@@ -140,19 +220,22 @@ def run_fe_study(
     mesh_vtu, bone_axes_json : path
         The dataset's ``radius.vtu`` (with materials) and ``bone_axes.json``.
     fe : dict
-        The validated ``fe`` block (mesh order, boundary conditions, ``fracture``).
+        The validated ``fe`` block: every protocol of ``load_protocols`` is evaluated with its mesh order,
+        fixation and loaded faces, ``fracture`` criterion and ``validity`` limits.
     settings : dict
         The validated ``sensitivity`` block.
     indices_csv : path
-        Indices of the strain factor of risk (and, repeated, of the peak GRF) for N/4, N/2, N.
+        Indices of the peak GRF (``load_protocol`` empty) and of each protocol's strain factor of risk, for
+        N/4, N/2, N.
     convergence_csv : path
-        :func:`pipeline.sensitivity.sobol.convergence` of both outputs.
+        :func:`pipeline.sensitivity.sobol.convergence` of every output.
     samples_csv : path
-        The Monte Carlo draws with their strain factor of risk.
+        The Monte Carlo draws with ``strain_factor_of_risk_<protocol>`` and ``linear_<protocol>``.
     probability_json : path
-        P(strain factor of risk ≥ 1) with its Clopper–Pearson interval, and the response's cost.
+        Per protocol: P(strain factor of risk ≥ 1) with its Clopper–Pearson interval, SFR quantiles, the share
+        of draws within ``fe.validity`` and the cost.
     figure_png : path
-        Bar chart of S1 and ST of both outputs at N.
+        Bar chart of S1 and ST of every output at N.
 
     Returns
     -------
@@ -166,66 +249,25 @@ def run_fe_study(
     if len(design) != settings["base_samples"] * (prob["num_vars"] + 2):
         raise ValueError(f"{design_csv}: {len(design)} rows do not match sensitivity.base_samples")
     arrays, axes = fe_model.read_mesh(mesh_vtu), fe_model.read_axes(bone_axes_json)
-    model = fe_response.unit_model(arrays, axes, fe, source=str(mesh_vtu))
-    assembled = time.perf_counter()
-    response = fe_response.unit_response(model, axes, fe["load_plane"])
-    del model
-    LOG.info(
-        "unit responses of %d elements: assembly %.1f s, factorisation and 2 solves %.1f s",
-        response.info["n_elements"],
-        assembled - started,
-        response.info["solve_s"],
-    )
-    fracture = fe["fracture"]
-
-    def sfr(table):
-        return fe_response.strain_factor_of_risk(
-            response,
-            table[GRF_OUTPUT].to_numpy(),
-            table["phi_arm_deg"].to_numpy(),
-            table["modulus_scale"].to_numpy(),
-            fracture["critical_volume_fraction"],
-            fracture["yield_strains"][0],
+    grf = pd.read_csv(grf_indices_csv)
+    grf.insert(1, "load_protocol", "")
+    tables, protocols = [grf], {}
+    for protocol in fe["load_protocols"]:
+        table, protocols[protocol] = _protocol_study(
+            design, draws, arrays, axes, fe, settings, prob, protocol, str(mesh_vtu)
         )
-
-    evaluated = time.perf_counter()
-    design[SFR_OUTPUT] = sfr(design)
-    draws[SFR_OUTPUT] = sfr(draws)
-    evaluated = time.perf_counter() - evaluated
-    table = pd.concat(
-        [
-            pd.read_csv(grf_indices_csv),
-            sobol.indices(
-                prob,
-                design[SFR_OUTPUT].to_numpy(),
-                SFR_OUTPUT,
-                prefix_sizes(settings["base_samples"]),
-                settings["bootstrap_resamples"],
-                settings["confidence_level"],
-                settings["seed"],
-            ),
-        ],
-        ignore_index=True,
-    )
-    probability = sobol.exceedance_probability(draws[SFR_OUTPUT].to_numpy(), 1.0, settings["confidence_level"])
-    quantiles = np.quantile(draws[SFR_OUTPUT], [0.05, 0.5, 0.95])
+        tables.append(table)
+    table = pd.concat(tables, ignore_index=True)
+    fracture = fe["fracture"]
     summary = {
         "criterion": (
-            f"strain factor of risk >= 1: more than {100 * fracture['critical_volume_fraction']:g} % of the bone "
-            f"volume above an equivalent strain of {fracture['yield_strains'][0]:g} (quasi-static)"
+            f"strain factor of risk >= 1: more than {100 * fracture['critical_volume_fraction']:g} % of the modelled "
+            f"bone volume above an equivalent strain of {fracture['yield_strains'][0]:g} (quasi-static)"
         ),
-        "strain_criterion_probability": probability,
-        "strain_factor_of_risk_quantiles": {"p05": quantiles[0], "p50": quantiles[1], "p95": quantiles[2]},
+        "protocols": protocols,
         "grf_peak_per_hand_N_mean": float(draws[GRF_OUTPUT].mean()),
-        "n_elements": response.info["n_elements"],
-        "n_dofs": response.info["n_dofs"],
-        "cost_s": {
-            "assembly": assembled - started,
-            "unit_solves": response.info["solve_s"],
-            "strain_factor_of_risk_all_samples": evaluated,
-            "total": time.perf_counter() - started,
-        },
         "samples_evaluated": int(len(design) + len(draws)),
+        "total_s": time.perf_counter() - started,
     }
     final = table[table["base_samples"] == settings["base_samples"]]
     save_figure(figures.indices_figure(final, settings["confidence_level"]), figure_png)
@@ -233,12 +275,5 @@ def run_fe_study(
     write_csv(convergence_csv, sobol.convergence(table))
     write_csv(samples_csv, draws)
     write_json(probability_json, summary)
-    LOG.info(
-        "P(strain factor of risk >= 1) = %.4f [%.4f, %.4f] from %d draws; done in %.1f s",
-        probability["probability"],
-        probability["ci_low"],
-        probability["ci_high"],
-        probability["samples"],
-        time.perf_counter() - started,
-    )
+    LOG.info("strain study of %d protocols done in %.1f s", len(protocols), summary["total_s"])
     return summary
