@@ -210,9 +210,17 @@ def test_multi_frame_and_enhanced_ct_are_named_as_such(series, tmp_path):
 
 
 def test_a_single_slice_is_not_a_volume(series, tmp_path):
-    for path in sorted(series.glob("*.dcm"))[1:]:
+    for path in sorted(series.glob("*.dcm"))[2:]:
         path.unlink()
-    fails(series, tmp_path, r"file CT0001\.dcm: the series has a single slice")
+    edit(slice_file(series, 1), lambda ds: setattr(ds, "ImageType", ["ORIGINAL", "PRIMARY", "LOCALIZER"]))
+    fails(
+        series,
+        tmp_path,
+        r"file CT0001\.dcm: the series has a single slice; a volume needs at least 2; files skipped: 1 localizer "
+        r"\(scout\) images by ImageType \(0008,0008\) \(e\.g\. CT0002\.dcm\)$",
+    )
+    slice_file(series, 1).unlink()
+    fails(series, tmp_path, r"file CT0001\.dcm: the series has a single slice; a volume needs at least 2$")
 
 
 # ---- slice positions ----
@@ -234,8 +242,8 @@ def test_missing_slice_names_a_damaged_file_that_may_be_it(series, tmp_path):
     fails(
         series,
         tmp_path,
-        r"missing slice between files CT0007\.dcm .* and CT0009\.dcm .*; 1 file\(s\) skipped as not DICOM, "
-        r"a damaged slice perhaps: CT0008\.dcm$",
+        r"missing slice between files CT0007\.dcm .* and CT0009\.dcm .*; files skipped: 1 not DICOM "
+        r"\(e\.g\. CT0008\.dcm\)$",
     )
 
 
@@ -393,6 +401,21 @@ def test_a_volume_larger_than_allowed_is_refused_before_allocating(tmp_path, pri
         edit(path, lambda ds: setattr(ds, "Rows", 65535) or setattr(ds, "Columns", 65535))
     fails(folder, tmp_path, r"file CT0001\.dcm: Rows .* x slices = 65535 x 65535 x \d+ make a \d+ MB HU volume, more")
     fails(folder, tmp_path, r"more than config key ct\.max_volume_mb = 0\.01$", max_volume_mb=0.01)
+
+
+@pytest.mark.parametrize("keyword,value", [("Rows", 20), ("Columns", 5), ("BitsAllocated", 8)])
+def test_size_tags_smaller_than_the_pixel_data_in_every_file(series, tmp_path, keyword, value):
+    """Consistent between files but wrong: pydicom would decode the first bytes into a garbled image."""
+
+    def change(ds):
+        setattr(ds, keyword, value)
+        ds.BitsStored = min(ds.BitsStored, ds.BitsAllocated)
+
+    for path in series.glob("*.dcm"):
+        edit(path, change)
+    fails(
+        series, tmp_path, r"file CT0001\.dcm: PixelData \(7FE0,0010\) holds 1800 bytes, more than Rows .* the size tags"
+    )
 
 
 @pytest.mark.filterwarnings("ignore:End of file reached before delimiter")

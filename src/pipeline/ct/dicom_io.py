@@ -81,8 +81,6 @@ _ENHANCED_CT = {
 # Multi-valued facts listed in one message line at most this many times ("and N more")
 _LISTED = 4
 
-__all__ = ["DicomSeriesError", "TRANSFER_SYNTAXES", "dicom_folder_fingerprint", "ingest_ct", "write_ct_series"]
-
 
 @dataclass(frozen=True)
 class _SliceHeader:
@@ -272,7 +270,7 @@ def _candidate_files(folder: Path, warn: bool = True) -> list[tuple[Path, str]]:
 
     def unreadable(err: OSError) -> None:
         if warn:
-            where = Path(err.filename).relative_to(folder).as_posix() if err.filename else "a folder"
+            where = os.path.relpath(err.filename, folder) if err.filename else "a folder"
             log.warning("skipping folder %s: %s", where, err.strerror)
 
     for root, dirs, files in os.walk(folder, followlinks=True, onerror=unreadable):
@@ -346,7 +344,12 @@ def _refuse_damaged(header: pydicom.Dataset, name: str) -> None:
 class _Scan:
     series: dict[str, list[_SliceHeader]]
     files: int
-    not_dicom: list[str]
+    skipped: dict[str, list[str]]  # why -> names of the files skipped for it
+
+
+def _skipped_summary(skipped: dict[str, list[str]]) -> str:
+    """``2 not DICOM (e.g. a.txt), 1 localizer … (e.g. CT0001.dcm)``: what was skipped and why, one line."""
+    return ", ".join(f"{len(names)} {reason} (e.g. {names[0]})" for reason, names in skipped.items())
 
 
 def scan_dicom_folder(folder: str | os.PathLike) -> _Scan:
@@ -373,28 +376,31 @@ def scan_dicom_folder(folder: str | os.PathLike) -> _Scan:
     if not files:
         raise DicomSeriesError("dicom_dir: folder is empty (hidden files aside)")
     series: dict[str, list[_SliceHeader]] = {}
-    not_dicom = []
+    skipped: dict[str, list[str]] = {}  # reason -> file names
     for path, name in files:
         header, forced = _read_header(path, name)
         if header is None:
             log.warning("skipping %s: not a DICOM file", name)
-            not_dicom.append(name)
+            skipped.setdefault("not DICOM", []).append(name)
             continue
         uid = text(header, "SeriesInstanceUID")
         if uid is None or "Rows" not in header:
             _refuse_damaged(header, name)
             log.warning("skipping DICOM file %s: not an image of a series", name)
+            reason = f"without {tag_label('SeriesInstanceUID')} or {tag_label('Rows')} (DICOMDIR, reports)"
+            skipped.setdefault(reason, []).append(name)
             continue
         if "LOCALIZER" in (stored_text(header, "ImageType") or []):
             # scanners often store the scout in the axial series; it is not part of the volume
             log.warning("skipping localizer (scout) image %s", name)
+            skipped.setdefault(f"localizer (scout) images by {tag_label('ImageType')}", []).append(name)
             continue
         if forced:
             log.info("%s has no DICOM preamble; read as a bare dataset", name)
         series.setdefault(uid, []).append(_SliceHeader(path, name, header, forced))
     if not series:
-        raise DicomSeriesError(f"dicom_dir: no DICOM image files among {len(files)} files")
-    return _Scan(series, len(files), not_dicom)
+        raise DicomSeriesError(f"dicom_dir: no DICOM image files among {len(files)} files: {_skipped_summary(skipped)}")
+    return _Scan(series, len(files), skipped)
 
 
 def _describe_series(uid: str, items: list[_SliceHeader]) -> str:
@@ -593,7 +599,7 @@ def _check_consistent(items: list[_SliceHeader], facts: list[_SliceFacts]) -> No
 
 
 def sort_slices(
-    slices: list[_SliceHeader], spacing_tolerance_mm: float = 0.01, not_dicom: list[str] = ()
+    slices: list[_SliceHeader], spacing_tolerance_mm: float = 0.01, skipped: dict[str, list[str]] | None = None
 ) -> tuple[list[_SliceHeader], list[_SliceFacts], np.ndarray]:
     """Order slices along the slice normal and check that they form one regular grid.
 
@@ -603,9 +609,10 @@ def sort_slices(
         Headers of one series.
     spacing_tolerance_mm : float
         Allowed deviation of each slice gap from the series' median gap, mm.
-    not_dicom : list of str
-        Names of files skipped as not DICOM; a missing-slice message lists
-        them (a damaged slice file looks like a missing slice).
+    skipped : dict, optional
+        Why → names of the files the folder scan skipped; a missing-slice or
+        single-slice message lists them (a damaged slice file, a slice
+        marked as a localizer, looks like a missing slice).
 
     Returns
     -------
@@ -626,8 +633,9 @@ def sort_slices(
     """
     facts = [_slice_facts(item) for item in slices]
     _check_consistent(slices, facts)
+    hint = f"; files skipped: {_skipped_summary(skipped)}" if skipped else ""
     if len(slices) < 2:
-        raise DicomSeriesError(f"{slices[0].where}: the series has a single slice; a volume needs at least 2")
+        raise DicomSeriesError(f"{slices[0].where}: the series has a single slice; a volume needs at least 2{hint}")
     orientation = facts[0].orientation
     row_dir, col_dir = orientation[:3], orientation[3:]
     normal = np.cross(row_dir, col_dir)
@@ -649,12 +657,6 @@ def sort_slices(
     spacing = float(np.median(gaps))
     for n, gap in enumerate(gaps):
         if gap > 1.5 * spacing:
-            hint = ""
-            if not_dicom:
-                hint = (
-                    f"; {len(not_dicom)} file(s) skipped as not DICOM, a damaged slice perhaps: "
-                    f"{_listing(list(not_dicom))}"
-                )
             raise DicomSeriesError(
                 f"missing slice between files {ordered[n].name} ({along[n]:.3f} mm) and {ordered[n + 1].name} "
                 f"({along[n + 1]:.3f} mm) by {position_tag}: gap {gap:.3f} mm, expected {spacing:.3f} mm{hint}"
@@ -702,6 +704,12 @@ def _read_hu_slice(item: _SliceHeader, fact: _SliceFacts, plausible_hu: tuple[fl
         if len(ds.PixelData) < expected:
             raise DicomSeriesError(
                 f"{where}: PixelData (7FE0,0010) is truncated: {len(ds.PixelData)} bytes, expected {expected}"
+            )
+        if len(ds.PixelData) > expected + expected % 2:  # one pad byte makes an odd length even
+            raise DicomSeriesError(
+                f"{where}: PixelData (7FE0,0010) holds {len(ds.PixelData)} bytes, more than {tag_label('Rows')} x "
+                f"{tag_label('Columns')} = {rows} x {columns} at {bits} bits ({expected}): the size tags do not "
+                "describe the data"
             )
     try:
         pixels = ds.pixel_array
@@ -1013,7 +1021,7 @@ def _ingest(
     scan = scan_dicom_folder(folder)
     skipped = scan.files - sum(len(v) for v in scan.series.values())
     chosen = select_series(scan.series, series_uid, config_key=config_key)
-    ordered, facts, affine = sort_slices(chosen, spacing_tolerance_mm, scan.not_dicom)
+    ordered, facts, affine = sort_slices(chosen, spacing_tolerance_mm, scan.skipped)
     rows, columns = facts[0].rows, facts[0].columns
     volume_mb = columns * rows * len(ordered) * 4 / 1e6
     if volume_mb > max_volume_mb:
