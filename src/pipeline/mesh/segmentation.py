@@ -223,17 +223,31 @@ def bounding_box(mask: np.ndarray, margin: int) -> tuple[slice, slice, slice]:
     return tuple(box)
 
 
-def fill_solid(mask: np.ndarray) -> np.ndarray:
-    """Fill cavities in 3D and holes in every k-slice (a marrow canal open at its ends).
+def _fill_from_border(mask: np.ndarray, structure: np.ndarray, faces) -> np.ndarray:
+    """``mask`` with every background component (``structure`` connectivity) that touches none of ``faces`` filled.
 
-    The slices are padded with an empty slice at both ends so that holes in
-    the first and last slices are not taken for background touching the border.
+    The same as :func:`scipy.ndimage.binary_fill_holes`, by one labelling pass instead of an iterated dilation.
+    """
+    background, _ = ndi.label(~mask, structure=structure)
+    border = np.unique(np.concatenate([background[face].ravel() for face in faces]))
+    keep_open = np.zeros(int(background.max()) + 1, bool)
+    keep_open[border] = True
+    keep_open[0] = True
+    return mask | ~keep_open[background]
+
+
+def fill_solid(mask: np.ndarray) -> np.ndarray:
+    """Fill holes in every k-slice (a marrow canal open at its ends), then cavities in 3D.
+
+    A hole in a slice is background not 4-connected, within the slice, to the
+    slice's border (the first and last slices are not treated as border).
     """
     in_plane = np.zeros((3, 3, 3), bool)
     in_plane[:, :, 1] = ndi.generate_binary_structure(2, 1)
-    padded = np.pad(mask, ((0, 0), (0, 0), (1, 1)))
-    filled = ndi.binary_fill_holes(padded, structure=in_plane)[:, :, 1:-1]
-    return ndi.binary_fill_holes(filled)
+    sides = [np.s_[0, :, :], np.s_[-1, :, :], np.s_[:, 0, :], np.s_[:, -1, :]]
+    filled = _fill_from_border(np.asarray(mask, bool), in_plane, sides)
+    every_face = sides + [np.s_[:, :, 0], np.s_[:, :, -1]]
+    return _fill_from_border(filled, ndi.generate_binary_structure(3, 1), every_face)
 
 
 def clean_topology(mask: np.ndarray, closing_iterations: int, opening_iterations: int) -> np.ndarray:
@@ -451,9 +465,19 @@ def whole_bone_labels(
     return labels, {"soft_tissue_hu": soft, "markers": int(n - too_small.sum())}
 
 
+def mask_points_mm(mask: np.ndarray, affine: np.ndarray) -> np.ndarray:
+    """Patient positions (LPS mm, ``(n, 3)``) of a mask's voxel centres (found within its bounding box)."""
+    if not mask.any():
+        return np.zeros((0, 3))
+    box = bounding_box(mask, margin=0)
+    start = np.array([b.start for b in box], float)
+    affine = np.asarray(affine, float)
+    return (np.argwhere(mask[box]) + start) @ affine[:3, :3].T + affine[:3, 3]
+
+
 def principal_axis(mask: np.ndarray, affine: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Centroid (LPS mm) and unit long axis (first principal direction) of a mask's voxel centres."""
-    points = np.argwhere(mask) @ np.asarray(affine, float)[:3, :3].T + np.asarray(affine, float)[:3, 3]
+    points = mask_points_mm(mask, affine)
     centroid = points.mean(axis=0)
     _, vectors = np.linalg.eigh(np.cov((points - centroid).T))
     axis = vectors[:, -1]
@@ -464,17 +488,17 @@ def mask_length_mm(mask: np.ndarray, affine: np.ndarray, axis: np.ndarray | None
     """Extent (mm) of a mask's voxel centres along ``axis`` (default: its own principal axis)."""
     if not mask.any():
         return 0.0
-    centroid, own = principal_axis(mask, affine)
-    axis = own if axis is None else np.asarray(axis, float) / np.linalg.norm(axis)
-    points = np.argwhere(mask) @ np.asarray(affine, float)[:3, :3].T + np.asarray(affine, float)[:3, 3]
-    s = (points - centroid) @ axis
+    points = mask_points_mm(mask, affine)
+    if axis is None:
+        centroid = points.mean(axis=0)
+        axis = np.linalg.eigh(np.cov((points - centroid).T))[1][:, -1]
+    s = points @ (np.asarray(axis, float) / np.linalg.norm(axis))
     return float(s.max() - s.min())
 
 
 def _end_area_mm2(mask, affine, axis, origin, s_lo, s_hi, end_fraction=0.15):
     """Largest cross-section area (mm²) of a mask within ``end_fraction`` of [s_lo, s_hi] from each end."""
-    points = np.argwhere(mask) @ np.asarray(affine, float)[:3, :3].T + np.asarray(affine, float)[:3, 3]
-    s = (points - origin) @ axis
+    s = (mask_points_mm(mask, affine) - origin) @ axis
     bin_mm = float(voxel_spacing_mm(affine).max())
     voxel_mm3 = voxel_volume_mm3(affine)
     band = end_fraction * (s_hi - s_lo)
@@ -531,8 +555,7 @@ def select_by_anatomy(
     a, b = long_bones[0][1], long_bones[1][1]
     pair = (labels == a) | (labels == b)
     origin, axis = principal_axis(pair, affine)
-    pts = np.argwhere(pair) @ affine[:3, :3].T + affine[:3, 3]
-    s_pair = (pts - origin) @ axis
+    s_pair = (mask_points_mm(pair, affine) - origin) @ axis
     s_lo, s_hi = float(s_pair.min()), float(s_pair.max())
     area = {lab: _end_area_mm2(labels == lab, affine, axis, origin, s_lo, s_hi) for lab in (a, b)}
     # which end is the wrist: the configured slice end, or the end with the small bones beyond it
@@ -780,6 +803,11 @@ def stability_check(hu, affine, settings: dict, seg: Segmentation) -> dict:
     ]
     if settings["method"] == "threshold":
         references.append(("method whole_bone", {"method": "whole_bone"}))
+    # the reference bone overlaps this one: work in its box (grown by 15 mm), not the whole scan
+    box = bounding_box(seg.mask, margin=int(np.ceil(15.0 / voxel_spacing_mm(affine).min())))
+    offset = np.eye(4)
+    offset[:3, 3] = [b.start for b in box]
+    hu, mask, affine = hu[box], seg.mask[box], np.asarray(affine, float) @ offset
     for name, change in references:
         entry = {"setting": name}
         try:
@@ -789,7 +817,7 @@ def stability_check(hu, affine, settings: dict, seg: Segmentation) -> dict:
             result["references"].append(entry)
             result["jump"] = True
             continue
-        overlap = np.bincount(other[seg.mask], minlength=int(other.max()) + 1)
+        overlap = np.bincount(other[mask], minlength=int(other.max()) + 1)
         overlap[0] = 0
         neighbour = clean_topology(
             other == int(np.argmax(overlap)), settings["closing_iterations"], settings["opening_iterations"]

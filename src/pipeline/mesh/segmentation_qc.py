@@ -40,10 +40,11 @@ def area_profile(mask: np.ndarray, affine: np.ndarray) -> tuple[np.ndarray, np.n
     centroid, axis : numpy.ndarray
         The mask's centroid (LPS mm) and unit long axis.
     """
-    from pipeline.mesh.segmentation import principal_axis
+    from pipeline.mesh.segmentation import mask_points_mm
 
-    centroid, axis = principal_axis(mask, affine)
-    points = np.argwhere(mask) @ np.asarray(affine, float)[:3, :3].T + np.asarray(affine, float)[:3, 3]
+    points = mask_points_mm(mask, affine)
+    centroid = points.mean(axis=0)
+    axis = np.linalg.eigh(np.cov((points - centroid).T))[1][:, -1]
     s = (points - centroid) @ axis
     bin_mm = float(voxel_spacing_mm(affine).max())
     index = np.floor((s - s.min()) / bin_mm).astype(int)
@@ -130,7 +131,10 @@ def end_checks(
 
 def _cap_box(mask, affine, centroid, axis, s_end, sign, bin_mm, margin):
     """Index box around the mask voxels of the end bin, grown by ``margin`` voxels."""
-    idx = np.argwhere(mask)
+    from pipeline.mesh.segmentation import bounding_box
+
+    box = bounding_box(mask, margin=0)
+    idx = np.argwhere(mask[box]) + [b.start for b in box]
     s = (idx @ affine[:3, :3].T + affine[:3, 3] - centroid) @ axis
     near = idx[sign * (s - s_end) >= -2 * bin_mm]
     lo = np.maximum(near.min(axis=0) - margin, 0)
