@@ -12,7 +12,18 @@ def repo_config():
 
 def test_repository_config_is_valid_and_complete():
     filled = validate_config(repo_config())
-    assert set(filled) == {"fall", "datasets", "ct", "segmentation", "surface", "mesh", "materials", "fe"}
+    assert set(filled) == {
+        "fall",
+        "subjects",
+        "datasets",
+        "ct",
+        "segmentation",
+        "surface",
+        "mesh",
+        "materials",
+        "fe",
+        "sensitivity",
+    }
 
 
 def test_default_filling_is_idempotent():
