@@ -1,5 +1,7 @@
 """The config schema: defaults filled in, one-line errors naming the key."""
 
+import re
+
 import pytest
 import yaml
 
@@ -60,9 +62,11 @@ def test_nan_and_infinity_are_refused_wherever_they_are(text, key):
     ],
 )
 def test_a_dataset_is_a_phantom_or_a_dicom_dir(entry, given):
-    with pytest.raises(ConfigError) as info:
+    # the schema may offer more kinds of input than these two; the message lists them all
+    with pytest.raises(
+        ConfigError, match=rf"^config key datasets\.x: give exactly one of phantom, dicom_dir(, \w+)* \({given}\)$"
+    ):
         validate_config({"datasets": {"x": entry}})
-    assert str(info.value) == f"config key datasets.x: give exactly one of phantom, dicom_dir ({given})"
 
 
 @pytest.mark.parametrize(
@@ -88,6 +92,9 @@ def test_the_workflow_names_the_config_file_of_a_bad_value(tmp_path):
     bad.write_text("datasets: {x: {dicom_dir: /ct, phantom: {seed: 1}}}\n")
     proc = run_snakemake(work, "-n", "--configfile", "config/forearm.yaml", check=False)
     assert proc.returncode != 0
-    line = f"{bad}: config key datasets.x: give exactly one of phantom, dicom_dir (phantom and dicom_dir given)"
-    assert line in proc.stderr.splitlines() and "PosixPath" not in proc.stderr
+    line = (
+        rf"{re.escape(str(bad))}: config key datasets\.x: "
+        r"give exactly one of phantom, dicom_dir(, \w+)* \(phantom and dicom_dir given\)"
+    )
+    assert [text for text in proc.stderr.splitlines() if re.fullmatch(line, text)] and "PosixPath" not in proc.stderr
     assert not (work / "results").exists()
