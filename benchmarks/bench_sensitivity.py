@@ -78,10 +78,12 @@ def run(base_samples: int, mesh: str, axes: str, processes: int) -> dict:
         "cpu_ms_per_fall": 1e3 * fall_cpu / falls,
         "fe_wall_s": fe_wall,
         "fe_cpu_s": fe_cpu,
-        "fe_cost_s": summary["cost_s"],
+        "fe_cost_s": {protocol: result["cost_s"] for protocol, result in summary["protocols"].items()},
         "total_wall_s": total,
         "within_goal": total <= TARGET_S,
-        "probability": summary["strain_criterion_probability"],
+        "probability": {
+            protocol: result["strain_criterion_probability"] for protocol, result in summary["protocols"].items()
+        },
         "indices": table[table["base_samples"] == base_samples].round(4).to_dict("records"),
         "convergence": convergence.round(4).to_dict("records"),
     }
