@@ -1,0 +1,198 @@
+"""Large-mesh machinery (issue 12 item 3) against references.
+
+- the vectorised stiffness, mass and strain operator against scikit-fem's own form assembly (the previous
+  implementation), 4- and 10-node tets, heterogeneous E and ν, to round-off;
+- the 4-node space inside the 10-node one: Pᵀ K₁₀ P = K₄ exactly;
+- the two-level iterative solver (PCG + LOBPCG, used above ``dynamics.DIRECT_MAX_FREE_DOFS``) against the
+  CHOLMOD factor and ARPACK on the same model;
+- several load directions solved together against one solve per direction;
+- block-wise strain histories, closed-form principal strains and the faster sorts of ``statistics`` against
+  the dense arrays, ``np.linalg.eigvalsh`` and numpy's stable sort.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from skfem import Basis, BilinearForm, ElementTetP0, ElementVector, MeshTet
+from skfem.helpers import ddot, sym_grad, trace
+
+from pipeline.fe import boundary, dynamics, elasticity, geometry, statistics, strain_stress
+from pipeline.fe.model import build_model
+
+RAYLEIGH_ALPHA_PER_S, RAYLEIGH_BETA_S = 20.0, 1e-5
+
+
+@BilinearForm
+def _skfem_stiffness(u, v, w):
+    eps_u, eps_v = sym_grad(u), sym_grad(v)
+    return 2.0 * w["mu"] * ddot(eps_u, eps_v) + w["lam"] * trace(eps_u) * trace(eps_v)
+
+
+@BilinearForm
+def _skfem_mass(u, v, w):
+    return w["rho"] * u * v
+
+
+@pytest.fixture(scope="module")
+def mesh_and_materials():
+    points, tets, axes = geometry.curved_tube(
+        outer_radius_mm=8.0, inner_radius_mm=4.0, length_mm=40.0, bow_mm=2.0, size_mm=4.0
+    )
+    rng = np.random.default_rng(7)
+    n = len(tets)
+    mesh = MeshTet(np.ascontiguousarray(points.T), np.ascontiguousarray(tets.T.astype(np.int64)))
+    return mesh, rng.uniform(600.0, 12000.0, n), rng.uniform(0.2, 0.45, n), rng.uniform(1e-9, 2e-9, n)
+
+
+def relative(a, b) -> float:
+    return float(abs(a - b).max() / abs(b).max())
+
+
+@pytest.mark.parametrize("order", [4, 10])
+def test_vectorised_assembly_equals_scikit_fem_forms(mesh_and_materials, order):
+    mesh, E, nu, rho = mesh_and_materials
+    element = elasticity.ELEMENTS[order]()
+    reference = Basis(mesh, ElementVector(element), intorder=max(2 * (element.maxdeg - 1), 1))
+    p0 = reference.with_element(ElementTetP0())
+    lam, mu = elasticity.lame_parameters(E, nu)
+    K_ref = _skfem_stiffness.assemble(reference, lam=p0.interpolate(lam), mu=p0.interpolate(mu))
+    scalar = Basis(mesh, element, intorder=2 * element.maxdeg)
+    M_ref = _skfem_mass.assemble(scalar, rho=scalar.with_element(ElementTetP0()).interpolate(rho))
+
+    basis = elasticity.vector_basis(mesh, order)
+    assert np.array_equal(basis.element_dofs, reference.element_dofs)
+    K = elasticity.stiffness_matrix(basis, E, nu)
+    M = elasticity.mass_matrix(basis, rho)
+    assert relative(K, K_ref) < 1e-13
+    for a in range(3):  # the scalar mass on each component, nothing coupling components
+        assert relative(M[a::3, a::3], M_ref) < 1e-13
+        assert abs(M[a::3, (a + 1) % 3 :: 3]).max() == 0.0
+    assert relative(M, M.T) < 1e-14 and relative(K, K.T) < 1e-14
+    # element mean strain: scikit-fem's gradients at its quadrature points, averaged with the weights
+    u = np.random.default_rng(0).standard_normal(basis.N)
+    grad = reference.interpolate(u).grad  # (3, 3, n_elements, n_points)
+    weights = reference.dx / reference.dx.sum(axis=1, keepdims=True)
+    mean = np.einsum("abeq,eq->eab", grad, weights)
+    sym = 0.5 * (mean + mean.transpose(0, 2, 1))
+    expected = np.stack([sym[:, a, b] for a, b in elasticity.STRAIN_PAIRS], axis=1)
+    assert relative((elasticity.strain_operator(basis) @ u).reshape(-1, 6), expected) < 1e-12
+    np.testing.assert_allclose(elasticity.element_volumes_mm3(basis), reference.dx.sum(axis=1), rtol=1e-13)
+
+
+def test_four_node_stiffness_is_the_galerkin_projection_of_the_ten_node_one(mesh_and_materials):
+    mesh, E, nu, _ = mesh_and_materials
+    K10 = elasticity.stiffness_matrix(elasticity.vector_basis(mesh, 10), E, nu)
+    K4 = elasticity.stiffness_matrix(elasticity.vector_basis(mesh, 4), E, nu)
+    P = elasticity.vertex_prolongation(elasticity.vector_basis(mesh, 10))
+    assert relative(P.T @ K10 @ P, K4) < 1e-13
+
+
+@pytest.fixture(scope="module")
+def tube():
+    points, tets, axes = geometry.curved_tube(
+        outer_radius_mm=8.0, inner_radius_mm=4.0, length_mm=120.0, bow_mm=5.0, size_mm=4.0
+    )
+    rng = np.random.default_rng(3)
+    n = len(tets)
+    return build_model(
+        points,
+        tets,
+        rng.uniform(600.0, 12000.0, n),
+        np.full(n, 0.3),
+        rng.uniform(1000.0, 1900.0, n),
+        axes,
+        element_order=10,
+        fixed_length_mm=8.0,
+        load_length_mm=4.0,
+        phi_arm_deg=30.0,
+    )
+
+
+def test_two_level_solver_matches_cholmod_and_arpack(tube):
+    t_s = np.arange(0.0, 0.02, 2e-4)
+    force_N = 2400.0 * np.sin(np.pi * np.clip(t_s / 0.01, 0.0, 1.0)) ** 2  # short: the response rings
+    args = (t_s, force_N, RAYLEIGH_ALPHA_PER_S, RAYLEIGH_BETA_S, 12)
+    (direct,), f_direct = dynamics._modal_cases([tube], *args, method="direct")
+    (iterative,), f_iterative = dynamics._modal_cases([tube], *args, method="iterative")
+    np.testing.assert_allclose(f_iterative, f_direct, rtol=1e-6)
+    assert relative(iterative.vectors[:, 0], direct.vectors[:, 0]) < 1e-8  # static unit response, PCG to 1e-10
+    eq_direct = strain_stress.equivalent_strain(direct.element_strains(tube.strain_op), tube.nu)
+    eq_iterative = strain_stress.equivalent_strain(iterative.element_strains(tube.strain_op), tube.nu)
+    assert relative(eq_iterative, eq_direct) < 1e-5
+    assert relative(iterative.max_displacement_mm(), direct.max_displacement_mm()) < 1e-6
+
+
+def test_load_directions_solved_together_equal_one_solve_each(tube):
+    t_s = np.arange(0.0, 0.05, 4e-4)
+    force_N = 2400.0 * np.sin(np.pi * np.clip(t_s / 0.04, 0.0, 1.0)) ** 2
+    settings = {"method": "modal", "n_modes": 6, "rayleigh": {"alpha_per_s": 0.0, "beta_s": 0.0}}
+    axes = {"long_axis": [0, 0, 1.0], "second_axis": [1.0, 0, 0]}
+    models = [dynamics.with_load_direction(tube, boundary.load_direction(axes, phi, "second_axis")) for phi in (0, 45)]
+    together = dynamics.solve_load_cases(models, t_s, force_N, settings)
+    for model, (u_unit, response, frequencies) in zip(models, together):
+        alone = dynamics.solve(model, t_s, force_N, settings)
+        assert relative(u_unit, alone[0]) < 1e-12
+        assert relative(response.vectors @ response.coeffs, alone[1].vectors @ alone[1].coeffs) < 1e-12
+        np.testing.assert_allclose(frequencies, alone[2], rtol=1e-12)
+    assert models[0].K is tube.K and abs(models[0].load_unit_N.sum() - models[1].load_unit_N.sum()) > 0
+    with pytest.raises(ValueError, match="share"):
+        dynamics.solve_load_cases([tube, dynamics.replace(tube, K=tube.K.copy())], t_s, force_N, settings)
+
+
+def test_strain_history_blocks_equal_the_dense_array(tube, monkeypatch):
+    rng = np.random.default_rng(1)
+    response = dynamics.Response(
+        t_s=np.arange(7.0), vectors=rng.standard_normal((tube.basis.N, 3)), coeffs=rng.random((3, 7))
+    )
+    dense = np.einsum("ecv,vt->etc", (tube.strain_op @ response.vectors).reshape(-1, 6, 3), response.coeffs)
+    history = response.element_strains(tube.strain_op)
+    assert history.shape == dense.shape
+    np.testing.assert_allclose(np.asarray(history), dense, rtol=1e-13, atol=1e-15)
+    np.testing.assert_allclose(history[:, 4], dense[:, 4], rtol=1e-13, atol=1e-15)
+    np.testing.assert_allclose(history[5, 2:6, 1], dense[5, 2:6, 1], rtol=1e-13, atol=1e-15)
+    monkeypatch.setattr(strain_stress, "BLOCK_BYTES", 8 * 6 * len(tube.E_MPa) * 2)  # blocks of 2 steps
+    assert history.steps_per_block() == 2
+    np.testing.assert_allclose(
+        strain_stress.equivalent_strain(history, tube.nu),
+        strain_stress.equivalent_strain(dense, tube.nu),
+        rtol=1e-13,
+    )
+
+
+def test_closed_form_principal_strains_match_eigvalsh():
+    rng = np.random.default_rng(2)
+    strain = rng.standard_normal((5000, 6)) * 1e-3
+    xx, yy, zz, yz, xz, xy = strain.T
+    tensor = np.stack([np.stack([xx, xy, xz], -1), np.stack([xy, yy, yz], -1), np.stack([xz, yz, zz], -1)], -2)
+    expected = np.linalg.eigvalsh(tensor)
+    norm = np.linalg.norm(strain, axis=1)[:, None]
+    assert np.max(np.abs(strain_stress.principal_strains(strain) - expected) / norm) < 1e-12
+    special = np.array([[1, 2, 3, 0, 0, 0], [2, -1, -1, 0, 0, 0], [0, 0, 0, 1, 0, 0], [1, 1, 1, 0, 0, 0], [0] * 6])
+    np.testing.assert_allclose(
+        strain_stress.principal_strains(1e-3 * special.astype(float)),
+        1e-3 * np.array([[1, 2, 3], [-1, -1, 2], [-1, 0, 1], [1, 1, 1], [0, 0, 0]]),
+        atol=1e-11,
+    )
+
+
+def test_statistics_sorts_equal_numpys_stable_sort():
+    rng = np.random.default_rng(4)
+    for trial in range(60):
+        n = int(rng.integers(1, 4000))
+        values = rng.random(n)
+        if trial % 3 == 0:
+            values = np.round(values, 2)  # ties
+        if trial % 4 == 0:
+            values[rng.random(n) < 0.3] = 0.0  # the exactly zero strain inside the fixed region
+        np.testing.assert_array_equal(statistics._stable_order(values), np.argsort(values, kind="stable"))
+        volumes, eligible = rng.uniform(0.01, 3.0, n), rng.random(n) < 0.8
+        if not eligible.any():
+            continue
+        v, w = values[eligible], volumes[eligible]
+        for volume_mm3 in (0.5, 30.0, 1e6):
+            order = np.argsort(-v, kind="stable")
+            worst = order[: int(np.searchsorted(np.cumsum(w[order]), volume_mm3, side="left")) + 1]
+            expected = float(np.average(v[worst], weights=w[worst]))
+            statistic = {"statistic": "worst_volume", "volume_mm3": volume_mm3}
+            assert statistics.robust_max(values, volumes, eligible, statistic) == expected
