@@ -10,23 +10,47 @@ Time integration: Newmark average acceleration (γ = ½, β = ¼; unconditionall
 stable, no numerical damping), constant Δt so the effective matrix is
 factorised once, zero initial displacement and velocity at hand contact.
 Damping is Rayleigh, C = α M + β K.
+
+Linear algebra: up to :data:`DIRECT_MAX_FREE_DOFS` free DOFs the constrained
+stiffness is factorised once by CHOLMOD and the modes come from ARPACK's
+shift-invert Lanczos on that factor; above it (CHOLMOD's factor of a 943k-DOF
+10-node model needs 7.3 GB) the static solutions use PCG with the two-level
+preconditioner of :class:`pipeline.fe.solver.TwoLevelSolver` and the modes
+LOBPCG started from the 4-node modes of the same mesh (docs/decisions.md,
+"FE at 200k elements"). Several load cases on one model (Table 3's angles)
+share the factorisation or the preconditioner and the modes
+(:func:`solve_load_cases`).
 """
 
 from __future__ import annotations
 
+import logging
+import time
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import scipy.sparse as sp
 from scipy.sparse.linalg import LinearOperator, eigsh
 
+from pipeline.fe import boundary, elasticity
 from pipeline.fe.model import FEModel
-from pipeline.fe.solver import factorize, one_blas_thread
+from pipeline.fe.solver import RowSplit, TwoLevelSolver, factorize, lobpcg_lowest, one_blas_thread
+from pipeline.fe.strain_stress import StrainHistory
 from pipeline.logs import Progress
 
 NEWMARK_GAMMA = 0.5
 NEWMARK_BETA = 0.25
+#: above this many free DOFs K is solved iteratively (two-level PCG) instead of factorised: at 265k free DOFs
+#: (57k 10-node tets) the two are about as fast, at 943k the factor alone needs 7.3 GB and 104 s
+DIRECT_MAX_FREE_DOFS = 300_000
+#: guard vectors LOBPCG carries beyond the wanted modes (speeds up convergence of the last wanted one)
+LOBPCG_GUARD_VECTORS = 4
+
+log = logging.getLogger(__name__)
+#: wall time (s) of the phases of the last modal solve: ``system`` (factorisation or preconditioner set-up),
+#: ``static``, ``modes``, ``newmark`` — for the log and benchmarks/bench_fe.py
+PHASE_TIMES: dict[str, float] = {}
 
 
 @dataclass
@@ -51,10 +75,14 @@ class Response:
             out[start : start + steps_per_block] = np.sqrt((block**2).sum(axis=1)).max(axis=0)
         return out
 
-    def element_strains(self, strain_op: sp.csr_matrix) -> np.ndarray:
-        """Element mean strains, shape (n_elements, n_times, 6)."""
-        per_vector = (strain_op @ self.vectors).reshape(-1, 6, self.vectors.shape[1])
-        return np.einsum("ecv,vt->etc", per_vector, self.coeffs, optimize=True)
+    def element_strains(self, strain_op: sp.csr_matrix) -> StrainHistory:
+        """Element mean strains, shape (n_elements, n_times, 6), evaluated on demand.
+
+        An array-like :class:`~pipeline.fe.strain_stress.StrainHistory`: ``[:, k]`` and
+        ``[:, a:b]`` compute only those steps, ``np.asarray`` the whole history,
+        :func:`~pipeline.fe.strain_stress.equivalent_strain` works through it in blocks.
+        """
+        return StrainHistory(strain_op @ self.vectors, self.coeffs)
 
 
 def _expand(model: FEModel, u_free: np.ndarray) -> np.ndarray:
@@ -63,23 +91,117 @@ def _expand(model: FEModel, u_free: np.ndarray) -> np.ndarray:
     return full
 
 
-def _reduced(model: FEModel) -> tuple[sp.csc_matrix, sp.csc_matrix, np.ndarray]:
+def _submatrix(matrix: sp.spmatrix, keep: np.ndarray) -> sp.csr_matrix:
+    """``matrix[keep][:, keep]`` for sorted ``keep``: scipy's row selection, then the columns in one O(nnz) pass.
+
+    scipy's column selection goes through a sparse product and took 5 s on a 943k-DOF stiffness.
+    """
+    rows = sp.csr_matrix(matrix)[keep]
+    new_index = np.full(matrix.shape[1], -1, dtype=rows.indices.dtype)
+    new_index[keep] = np.arange(keep.size, dtype=rows.indices.dtype)
+    columns = new_index[rows.indices]
+    inside = columns >= 0
+    kept_before = np.concatenate([[0], np.cumsum(inside, dtype=np.int64)])
+    indptr = kept_before[rows.indptr]
+    return sp.csr_matrix((rows.data[inside], columns[inside], indptr), shape=(keep.size, keep.size))
+
+
+def _reduced(model: FEModel) -> tuple[sp.csr_matrix, sp.csr_matrix, np.ndarray]:
+    """Stiffness, mass and unit load on the free DOFs."""
     free = model.free
-    return (
-        sp.csc_matrix(model.K[free][:, free]),
-        sp.csc_matrix(model.M[free][:, free]),
-        model.load_unit_N[free],
-    )
+    return _submatrix(model.K, free), _submatrix(model.M, free), model.load_unit_N[free]
+
+
+class _DirectSystem:
+    """CHOLMOD factor of the constrained K; modes by shift-invert Lanczos (ARPACK) on it."""
+
+    def __init__(self, model: FEModel, solve_K: Callable | None = None):
+        self.model = model
+        self.K, self.M, _ = _reduced(model)
+        self.solve_free = solve_K or factorize(self.K)
+
+    def solve(self, B: np.ndarray) -> np.ndarray:
+        """Displacements (full DOF vectors) under full-length load vectors B (n,) or (n, k)."""
+        return _expand(self.model, self.solve_free(B[self.model.free]))
+
+    def modes(self, n_modes: int) -> tuple[np.ndarray, np.ndarray]:
+        op_inv = LinearOperator(self.K.shape, matvec=self.solve_free, dtype=float)
+        omega2, phi = eigsh(
+            self.K, k=n_modes, M=self.M, sigma=0.0, which="LM", OPinv=op_inv, v0=np.ones(self.K.shape[0])
+        )
+        return omega2, _expand(self.model, phi)
+
+
+class _TwoLevelSystem:
+    """Two-level PCG for K (no factor of K); modes by LOBPCG from the 4-node modes of the same mesh."""
+
+    def __init__(self, model: FEModel):
+        self.model = model
+        mesh = model.basis.mesh
+        constrained = np.zeros(model.basis.N, dtype=bool)
+        constrained[model.fixed] = True
+        vertex_basis = elasticity.vector_basis(mesh, 4)
+        coarse_free = model.free[model.free < 3 * mesh.nvertices]  # vertex DOFs are numbered alike on both levels
+        prolongation = sp.csc_matrix(elasticity.vertex_prolongation(model.basis))[:, coarse_free]
+        self.coarse_M = _submatrix(elasticity.mass_matrix(vertex_basis, model.density_t_mm3), coarse_free)
+        coarse_K = _submatrix(elasticity.stiffness_matrix(vertex_basis, model.E_MPa, model.nu), coarse_free)
+        self.solver = TwoLevelSolver(model.K, constrained, prolongation, coarse_K)
+        self.M = RowSplit(model.M)
+        log.info("two-level solver: %d DOFs, %d coarse (4-node) DOFs", model.basis.N, coarse_K.shape[0])
+
+    def solve(self, B: np.ndarray) -> np.ndarray:
+        return self.solver.solve(B)
+
+    def modes(self, n_modes: int) -> tuple[np.ndarray, np.ndarray]:
+        """LOBPCG on the 10-node K, M from the 4-node modes (≈ 6 % stiffer) interpolated onto all nodes."""
+        solver = self.solver
+        n_start = min(n_modes + LOBPCG_GUARD_VECTORS, solver.coarse_matrix.shape[0] - 1)
+        op_inv = LinearOperator(solver.coarse_matrix.shape, matvec=solver.coarse_solve, dtype=float)
+        _, coarse_phi = eigsh(
+            solver.coarse_matrix,
+            k=n_start,
+            M=self.coarse_M,
+            sigma=0.0,
+            which="LM",
+            OPinv=op_inv,
+            v0=np.ones(solver.coarse_matrix.shape[0]),
+        )
+        M = _MaskedProduct(self.M, solver)
+        return lobpcg_lowest(solver, M, solver.precondition, solver.prolongation @ coarse_phi, n_modes)
+
+
+class _MaskedProduct:
+    """Π A X for a RowSplit A (the constrained mass on full-length vectors)."""
+
+    def __init__(self, matrix: RowSplit, solver: TwoLevelSolver):
+        self.matrix, self.solver = matrix, solver
+
+    def __matmul__(self, X: np.ndarray) -> np.ndarray:
+        return self.solver.mask(self.matrix @ X)
+
+
+def _system(model: FEModel, method: str = "auto"):
+    """CHOLMOD up to :data:`DIRECT_MAX_FREE_DOFS` free DOFs (or ``method="direct"``), else two-level PCG."""
+    iterative = method == "iterative" or (method == "auto" and model.free.size > DIRECT_MAX_FREE_DOFS)
+    if iterative and elasticity.element_order_of(model.basis) == 10:
+        return _TwoLevelSystem(model)
+    return _DirectSystem(model)
 
 
 def static_unit_displacement(model: FEModel) -> np.ndarray:
     """Displacement (mm) under a 1 N resultant force; scale by the force in N."""
-    K, _, p = _reduced(model)
-    return _expand(model, factorize(K)(p))
+    with one_blas_thread():
+        return _system(model).solve(model.load_unit_N)
 
 
 def natural_modes(model: FEModel, n_modes: int, solve_K: Callable | None = None) -> tuple[np.ndarray, np.ndarray]:
     """Lowest natural frequencies and mass-normalised mode shapes of the fixed bone.
+
+    Parameters
+    ----------
+    solve_K : callable, optional
+        A solver of the constrained stiffness on the free DOFs (e.g. a factor
+        already at hand); without it the model's own system is set up.
 
     Returns
     -------
@@ -87,14 +209,15 @@ def natural_modes(model: FEModel, n_modes: int, solve_K: Callable | None = None)
     modes : ndarray, shape (n_dofs, n_modes)
         Full DOF vectors with φᵀ M φ = I.
     """
-    K, M, _ = _reduced(model)
-    solve_K = solve_K or factorize(K)
-    op_inv = LinearOperator(K.shape, matvec=solve_K, dtype=float)
-    start = np.ones(K.shape[0])
     with one_blas_thread():
-        omega2, phi = eigsh(K, k=n_modes, M=M, sigma=0.0, which="LM", OPinv=op_inv, v0=start)
+        system = _DirectSystem(model, solve_K) if solve_K is not None else _system(model)
+        return _frequencies_and_modes(system, n_modes)
+
+
+def _frequencies_and_modes(system, n_modes: int) -> tuple[np.ndarray, np.ndarray]:
+    omega2, phi = system.modes(n_modes)
     order = np.argsort(omega2)
-    return np.sqrt(np.abs(omega2[order])) / (2.0 * np.pi), _expand(model, phi[:, order])
+    return np.sqrt(np.abs(omega2[order])) / (2.0 * np.pi), phi[:, order]
 
 
 def _newmark(
@@ -186,27 +309,109 @@ def transient_modal(
     response : Response
     frequencies_Hz : ndarray, shape (n_modes,)
     """
-    dt_s = float(t_s[1] - t_s[0])
-    K, _, p = _reduced(model)
-    solve_K = factorize(K)
-    u_unit = _expand(model, solve_K(p))
-    frequencies_Hz, modes = natural_modes(model, n_modes, solve_K)
+    (response,), frequencies_Hz = _modal_cases([model], t_s, force_N, alpha_per_s, beta_s, n_modes)
+    return response, frequencies_Hz
+
+
+def _modal_cases(models, t_s, force_N, alpha_per_s, beta_s, n_modes, method="auto"):
+    """Modal transients of models sharing K and M (one system, one set of modes), one response per load vector."""
+    PHASE_TIMES.clear()
+    started = time.perf_counter()
+
+    def phase(name):
+        nonlocal started
+        now = time.perf_counter()
+        PHASE_TIMES[name] = now - started
+        started = now
+
+    with one_blas_thread():
+        system = _system(models[0], method)
+        phase("system")
+        loads = np.column_stack([m.load_unit_N for m in models])
+        u_unit = system.solve(loads)
+        phase("static")
+        frequencies_Hz, modes = _frequencies_and_modes(system, n_modes)
+        phase("modes")
     omega2 = (2.0 * np.pi * frequencies_Hz) ** 2
-    g = modes.T @ model.load_unit_N
     damping = alpha_per_s + beta_s * omega2
+    dt_s = float(t_s[1] - t_s[0])
     k_coef, m_coef = _effective_coefficients(dt_s, alpha_per_s, beta_s)
     force_N = np.asarray(force_N, dtype=float)
-    q = _newmark(
-        lambda r: r / (k_coef * omega2 + m_coef),
-        lambda x: x,
-        lambda x: damping * x,
-        g,
-        force_N,
-        force_N[0] * g,
-        dt_s,
+    responses = []
+    for case, model in enumerate(models):
+        g = modes.T @ model.load_unit_N
+        q = _newmark(
+            lambda r: r / (k_coef * omega2 + m_coef),
+            lambda x: x,
+            lambda x: damping * x,
+            g,
+            force_N,
+            force_N[0] * g,
+            dt_s,
+        )
+        coeffs = np.vstack([force_N[None, :], q - np.outer(g / omega2, force_N)])
+        vectors = np.column_stack([u_unit[:, case], modes])
+        responses.append(Response(t_s=np.asarray(t_s), vectors=vectors, coeffs=coeffs))
+    phase("newmark")
+    log.info(
+        "%s, %d load case(s): set-up %.1f s, static %.1f s, %d modes %.1f s, Newmark %.2f s",
+        type(system).__name__.strip("_"),
+        len(models),
+        PHASE_TIMES["system"],
+        PHASE_TIMES["static"],
+        n_modes,
+        PHASE_TIMES["modes"],
+        PHASE_TIMES["newmark"],
     )
-    coeffs = np.vstack([force_N[None, :], q - np.outer(g / omega2, force_N)])
-    return Response(t_s=np.asarray(t_s), vectors=np.column_stack([u_unit, modes]), coeffs=coeffs), frequencies_Hz
+    return responses, frequencies_Hz
+
+
+def _check_shared(models: list[FEModel]) -> None:
+    first = models[0]
+    for m in models[1:]:
+        if m.K is not first.K or m.M is not first.M or not np.array_equal(m.fixed, first.fixed):
+            raise ValueError("load cases solved together must share the model's K, M and fixed DOFs")
+
+
+def solve_load_cases(
+    models: list[FEModel], t_s: np.ndarray, force_N: np.ndarray, settings: dict
+) -> list[tuple[np.ndarray, Response, np.ndarray]]:
+    """:func:`solve` for several load cases of one model (e.g. Table 3's φ_arm) at the cost of about one.
+
+    The models must share K, M and the fixed DOFs and differ only in
+    ``load_unit_N`` (:func:`with_load_direction`): K is factorised (or its
+    preconditioner set up) once, the static responses are one block solve and
+    the modes are computed once. With ``method: direct`` every case runs its
+    own direct Newmark.
+
+    Returns
+    -------
+    list of (u_unit_mm, Response, frequencies_Hz), one per model.
+    """
+    _check_shared(models)
+    alpha, beta = settings["rayleigh"]["alpha_per_s"], settings["rayleigh"]["beta_s"]
+    if settings["method"] == "modal":
+        responses, frequencies_Hz = _modal_cases(models, t_s, force_N, alpha, beta, settings["n_modes"])
+        return [(r.vectors[:, 0], r, frequencies_Hz) for r in responses]
+    with one_blas_thread():
+        system = _system(models[0])
+        u_unit = system.solve(np.column_stack([m.load_unit_N for m in models]))
+        frequencies_Hz, _ = _frequencies_and_modes(system, settings["n_modes"])
+    return [
+        (u_unit[:, i], transient_direct(m, t_s, force_N, alpha, beta), frequencies_Hz) for i, m in enumerate(models)
+    ]
+
+
+def with_load_direction(model: FEModel, direction: np.ndarray) -> FEModel:
+    """The same model (sharing K, M, strain operator, …) with the resultant along another unit ``direction``.
+
+    The load pattern is linear in the direction (a uniform traction over the
+    loaded patches), so this equals building the model at the other φ_arm.
+    """
+    direction = np.asarray(direction, dtype=float)
+    return replace(
+        model, direction=direction, load_unit_N=boundary.patch_load_vector(model.basis, model.load_patches, direction)
+    )
 
 
 def solve(
@@ -227,10 +432,4 @@ def solve(
     response : Response
     frequencies_Hz : ndarray, shape (n_modes,)
     """
-    alpha, beta = settings["rayleigh"]["alpha_per_s"], settings["rayleigh"]["beta_s"]
-    with one_blas_thread():
-        if settings["method"] == "modal":
-            response, frequencies_Hz = transient_modal(model, t_s, force_N, alpha, beta, settings["n_modes"])
-            return response.vectors[:, 0], response, frequencies_Hz
-        frequencies_Hz, _ = natural_modes(model, settings["n_modes"])
-        return static_unit_displacement(model), transient_direct(model, t_s, force_N, alpha, beta), frequencies_Hz
+    return solve_load_cases([model], t_s, force_N, settings)[0]
