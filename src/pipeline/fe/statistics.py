@@ -13,15 +13,52 @@ import numpy as np
 REGIONS = ("distal", "diaphysis", "proximal")
 
 
+def _stable_order(values: np.ndarray) -> np.ndarray:
+    """``np.argsort(values, kind="stable")``, 5× faster at 200k elements.
+
+    numpy's (SIMD) quicksort, then each run of equal values (e.g. the exactly
+    zero strain of elements inside the fixed region) put in index order, which
+    is what the stable sort gives.
+    """
+    order = np.argsort(values)
+    ordered = values[order]
+    equal = ordered[1:] == ordered[:-1]
+    if not equal.any():
+        return order
+    tied = np.zeros(values.size, dtype=bool)
+    tied[1:] |= equal
+    tied[:-1] |= equal
+    run = np.cumsum(np.concatenate([[True], ~equal]))[tied]
+    members = order[tied]
+    order[tied] = members[np.lexsort((members, run))]
+    return order
+
+
 def weighted_quantile(values: np.ndarray, weights: np.ndarray, q: float) -> float:
     """Quantile ``q`` ∈ [0, 1] of ``values`` with ``weights`` (e.g. element volumes).
 
     The smallest value whose cumulative weight reaches ``q`` of the total.
     """
-    order = np.argsort(values, kind="stable")
+    order = _stable_order(values)
     cumulative = np.cumsum(weights[order])
     index = int(np.searchsorted(cumulative, q * cumulative[-1], side="left"))
     return float(values[order][min(index, values.size - 1)])
+
+
+def _worst_first(values: np.ndarray, volumes: np.ndarray, volume_mm3: float) -> np.ndarray:
+    """The start of ``np.argsort(-values, kind="stable")`` that holds at least ``volume_mm3``.
+
+    Sorting all 200k elements at each of 313 steps cost 20 s; the k largest
+    (k elements of the smallest volume already exceed ``volume_mm3``) are found
+    by partition, and every element tied with the k-th is kept, so the result is
+    exactly the prefix of the full stable sort.
+    """
+    k = int(np.ceil(volume_mm3 / volumes.min())) + 1 if volumes.min() > 0.0 else values.size
+    if k >= values.size:
+        return _stable_order(-values)
+    threshold = np.partition(values, values.size - k)[values.size - k]
+    candidates = np.flatnonzero(values >= threshold)
+    return candidates[_stable_order(-values[candidates])]
 
 
 def robust_max(values: np.ndarray, volumes_mm3: np.ndarray, eligible: np.ndarray, statistic: dict) -> float:
@@ -44,7 +81,7 @@ def robust_max(values: np.ndarray, volumes_mm3: np.ndarray, eligible: np.ndarray
         )
     if statistic["statistic"] == "percentile":
         return weighted_quantile(values, volumes, statistic["percentile"] / 100.0)
-    order = np.argsort(-values, kind="stable")
+    order = _worst_first(values, volumes, statistic["volume_mm3"])
     cumulative = np.cumsum(volumes[order])
     n = int(np.searchsorted(cumulative, statistic["volume_mm3"], side="left")) + 1
     worst = order[:n]
