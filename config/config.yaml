@@ -20,6 +20,7 @@ fall:
 datasets:
   # name -> {phantom: {...}} (built-in forearm phantom, generated into resources/phantom/<name>/)
   #      or {dicom_dir: path, series_uid?, seed_mm?, threshold_hu?, distal_end?, roi_mm?} (docs/ct.md)
+  #      or {volume: NIfTI/NRRD path, mask?: label map, label?: N, ...} (docs/mesh.md)
   phantom:
     phantom:
       seed: 0
@@ -29,11 +30,12 @@ ct:
   repair_blanked_slices: false   # a partly blanked slice: error (false) or interpolate from its neighbours (true)
 
 segmentation:
-  # radius from the HU volume (docs/mesh.md, config/schemas/segmentation.schema.yaml);
-  # a dataset may override seed_mm, threshold_hu, distal_end, roi_mm
-  threshold_hu: 600          # bone threshold, HU
-  select: auto               # auto: largest long bone | seed: the bone containing seed_mm
-  seed_mm: null              # [x, y, z] patient LPS mm
+  # the whole radius from the HU volume, ends and canal included (docs/mesh.md,
+  # config/schemas/segmentation.schema.yaml); a dataset may override the seed, threshold_hu, distal_end, roi_mm
+  method: whole_bone         # whole_bone | threshold (issue-3 method: cuts thin-walled ends)
+  threshold_hu: 600          # cortical bone level, HU (whole_bone grows the bone from it)
+  select: auto               # without a seed: the radius by anatomy (wider at the wrist), or stop listing candidates
+  seed_mm: null              # [x, y, z] patient LPS mm; or seed_ras_mm (Slicer's views) or seed_file (.mrk.json)
   roi_mm: null               # [[xmin, xmax], [ymin, ymax], [zmin, zmax]] patient LPS mm
   distal_end: auto           # auto (wider metaphysis) | first_slice | last_slice
 
