@@ -63,15 +63,18 @@ def git_commit(repo_dir: str | Path) -> str:
     return commit + ("+dirty" if dirty else "")
 
 
-def write_provenance(output: str | Path, config: dict, ct_metadata_files: dict[str, str], repo_dir: str | Path) -> dict:
+def write_provenance(
+    output: str | Path, config_sha256: str, ct_metadata_files: dict[str, str], repo_dir: str | Path
+) -> dict:
     """Write ``provenance.json`` and return its content.
 
     Parameters
     ----------
     output : path
         Where to write the JSON.
-    config : dict
-        The validated workflow config.
+    config_sha256 : str
+        :func:`config_checksum` of the validated workflow config (the checksum, not the config, is what
+        Snakemake stores as the rule's param: a config names input folders, which may name the patient).
     ct_metadata_files : dict
         Dataset name -> path of its de-identified ``metadata.json``, whose
         ``pixel_sha256`` (a checksum of the pixel data only, never of patient
@@ -86,7 +89,7 @@ def write_provenance(output: str | Path, config: dict, ct_metadata_files: dict[s
     record = {
         "created_utc": datetime.now(UTC).isoformat(timespec="seconds"),
         "git_commit": git_commit(repo_dir),
-        "config_sha256": config_checksum(config),
+        "config_sha256": config_sha256,
         "packages": package_versions(),
         "datasets": datasets,
     }

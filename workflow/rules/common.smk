@@ -4,9 +4,10 @@ import re
 import sys
 
 from pipeline.fall.scenarios import FIGURE_FILES, person_names, scenario_names
-from pipeline.fe.cases import cases_of, fe_case_scenarios
+from pipeline.fe.cases import cases_of, check_fe_scenarios, fe_case_scenarios
 from pipeline.fe.protocols import PAPER_LITERAL, table3_name
 from pipeline.codeversion import script_code_version
+from pipeline.provenance import config_checksum
 from pipeline.ct.dicom_io import dicom_folder_fingerprint
 from pipeline.clean import stale_outputs
 from pipeline.ct.volume_io import file_fingerprint
@@ -127,6 +128,10 @@ def user_file_fingerprint(dataset, key):
 
 # ---- FE (fe.smk) ----
 
+try:
+    check_fe_scenarios(config["fe"], config["fall"], FALL_SCENARIOS)
+except ValueError as err:
+    sys.exit(f"config/config.yaml: {err}")
 FE_CASES = fe_case_scenarios(config["fe"])
 FE_LOAD_PROTOCOLS = list(config["fe"]["load_protocols"])
 

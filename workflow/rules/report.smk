@@ -18,7 +18,7 @@ rule provenance:
         mem_mb=500,
         runtime=5,
     params:
-        config_json=json.dumps(config, sort_keys=True, default=str),
+        config_sha256=config_checksum(config),
         datasets=DATASETS,
         code=script_code("provenance.py"),
         repo_dir=workflow.basedir,
