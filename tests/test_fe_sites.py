@@ -9,7 +9,9 @@ import numpy as np
 import pytest
 
 from pipeline.config import ConfigError, validate_config
+from pipeline.fall.scenarios import scenario_names
 from pipeline.fe import geometry, protocols, sites
+from pipeline.fe.cases import check_fe_scenarios
 from pipeline.fe.errors import FEInputError
 
 LENGTH_MM, BOW_MM = 120.0, 4.0
@@ -197,17 +199,29 @@ def test_the_force_threshold_is_one_key_of_the_fall_block():
         validate_config({"fall": {"fracture_threshold_per_hand_N": 0}})
 
 
-def test_a_grid_without_the_fe_scenario_is_caught_at_validation_naming_both_keys():
+def test_a_grid_without_the_fe_scenario_is_one_line_naming_both_keys():
+    def check(config):
+        cfg = validate_config(config)
+        check_fe_scenarios(cfg["fe"], cfg["fall"], scenario_names(cfg["fall"]))
+
     with pytest.raises(ConfigError) as err:
-        validate_config({"fall": {"grid": {"v0_m_s": [1.0, 2.0], "phi_arm_deg": [0, 30]}}})
+        check({"fall": {"grid": {"v0_m_s": [1.0, 2.0], "phi_arm_deg": [0, 30]}}})
     message = str(err.value)
     assert message.startswith("config key fe.paper_scenario: fall scenario 'v1.5_phi15' is not configured")
-    assert "fall.grid" in message and "\n" not in message
+    assert "fall.grid has v0_m_s [1.0, 2.0]" in message and "\n" not in message
     with pytest.raises(ConfigError, match="config key fe.scenario_v0_m_s: fall scenario 'v2_phi15'"):
-        validate_config(
+        check(
             {
                 "fall": {"grid": {"v0_m_s": [2.0], "phi_arm_deg": [0, 30]}},
                 "fe": {"protocol": "per_scenario", "scenario_v0_m_s": 2.0, "phi_arm_deg": [0, 15]},
             }
         )
-    validate_config({"fall": {"grid": {"v0_m_s": [1.5], "phi_arm_deg": [15]}}})  # the paper's scenario: fine
+    check({"fall": {"grid": {"v0_m_s": [1.5], "phi_arm_deg": [15]}}})  # the paper's scenario: fine
+    check(
+        {
+            "fall": {
+                "grid": {"v0_m_s": [1.0], "phi_arm_deg": [0]},
+                "custom_scenarios": {"v1.5_phi15": {"v0_m_s": 1.5, "phi_arm_deg": 15}},
+            }
+        }
+    )

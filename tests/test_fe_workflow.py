@@ -117,3 +117,16 @@ def test_per_scenario_protocol_loads_each_case_with_its_own_scenario(workdir):
     dry = run_snakemake(workdir, TABLE, *ONLY_FE, "-n").stdout
     assert "results/phantom/fe/radial_neck_v1.5_phi30/summary.json" in dry
     assert "results/fall/v1.5_phi30/grf.csv" in dry
+
+
+def test_a_fall_grid_without_the_fe_scenario_stops_before_the_dag_with_one_line(workdir):
+    config_path = workdir / "config/config.yaml"
+    config = yaml.safe_load(config_path.read_text())
+    config["fe"]["protocol"] = "paper"
+    config["fall"]["grid"] = {"v0_m_s": [1.0], "phi_arm_deg": [0, 30]}
+    config_path.write_text(yaml.safe_dump(config, sort_keys=False))
+    proc = run_snakemake(workdir, TABLE, *ONLY_FE, "-n", check=False)
+    assert proc.returncode != 0
+    lines = [line for line in (proc.stdout + proc.stderr).splitlines() if "config key" in line]
+    assert len(lines) == 1 and "config key fe.paper_scenario: fall scenario 'v1.5_phi15'" in lines[0]
+    assert "fall.grid has v0_m_s [1.0]" in lines[0] and "Traceback" not in proc.stdout + proc.stderr

@@ -139,30 +139,5 @@ def validate_config(config: dict, schema_path: str | Path = SCHEMA_PATH) -> dict
     if errors:
         error = min(errors, key=lambda e: len(list(e.absolute_path)) * -1)
         raise ConfigError(f"config key {_key_path(error)}: {_alternatives_message(error) or error.message}")
-    _check_fe_scenarios(filled)
     return filled
 
-
-def _check_fe_scenarios(filled: dict) -> None:
-    """The fall scenarios the FE block loads its cases with must be in the fall grid or custom scenarios.
-
-    Grid names follow docs/architecture.md (``v{v0:g}_phi{phi:g}``); written out here because this module
-    imports no stage.
-    """
-    fe, fall = filled.get("fe"), filled.get("fall")
-    if not isinstance(fe, dict) or not isinstance(fall, dict) or "protocol" not in fe or "grid" not in fall:
-        return
-    grid = fall["grid"]
-    known = {f"v{v:g}_phi{p:g}" for v in grid["v0_m_s"] for p in grid["phi_arm_deg"]}
-    known |= set(fall.get("custom_scenarios") or {})
-    if fe["protocol"] == "paper":
-        key, wanted = "fe.paper_scenario", [fe["paper_scenario"]]
-    else:
-        key, wanted = "fe.scenario_v0_m_s", [f"v{fe['scenario_v0_m_s']:g}_phi{p:g}" for p in fe["phi_arm_deg"]]
-    missing = [name for name in wanted if name not in known]
-    if missing:
-        raise ConfigError(
-            f"config key {key}: fall scenario {missing[0]!r} is not configured: fall.grid has v0_m_s "
-            f"{list(grid['v0_m_s'])} and phi_arm_deg {list(grid['phi_arm_deg'])}, fall.custom_scenarios "
-            f"{sorted(fall.get('custom_scenarios') or {})}"
-        )

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from pipeline.config import ConfigError
 from pipeline.fall.scenarios import grid_scenario_name
 
 
@@ -46,3 +47,45 @@ def cases_of(cases: dict[str, tuple[str, float, str]], load_protocol: str) -> li
     ['b_phi0']
     """
     return [name for name, (_, _, protocol) in cases.items() if protocol == load_protocol]
+
+
+def check_fe_scenarios(fe: dict, fall: dict, fall_scenarios: list[str]) -> None:
+    """Every fall scenario the FE cases are loaded with must be one the fall block simulates.
+
+    Run after the fall block's own checks (:func:`pipeline.fall.scenarios.scenario_names`), so that a fall
+    block that is wrong in itself is reported as such first.
+
+    Parameters
+    ----------
+    fe, fall : dict
+        The validated ``fe`` and ``fall`` blocks.
+    fall_scenarios : list of str
+        The scenarios of ``fall`` (grid and custom).
+
+    Raises
+    ------
+    ConfigError
+        One line naming ``fe.paper_scenario`` (or ``fe.scenario_v0_m_s``) and the fall grid.
+
+    Examples
+    --------
+    >>> fall = {"grid": {"v0_m_s": [1.0], "phi_arm_deg": [0]}, "custom_scenarios": {}}
+    >>> check_fe_scenarios({"protocol": "paper", "paper_scenario": "v1.5_phi15"}, fall, ["v1_phi0"])
+    Traceback (most recent call last):
+    ...
+    pipeline.config.ConfigError: config key fe.paper_scenario: fall scenario 'v1.5_phi15' is not configured: \
+fall.grid has v0_m_s [1.0] and phi_arm_deg [0], fall.custom_scenarios []
+    """
+    if fe["protocol"] == "paper":
+        key, wanted = "fe.paper_scenario", [fe["paper_scenario"]]
+    else:
+        key = "fe.scenario_v0_m_s"
+        wanted = [grid_scenario_name(fe["scenario_v0_m_s"], phi) for phi in fe["phi_arm_deg"]]
+    missing = [name for name in wanted if name not in set(fall_scenarios)]
+    if missing:
+        grid = fall["grid"]
+        raise ConfigError(
+            f"config key {key}: fall scenario {missing[0]!r} is not configured: fall.grid has v0_m_s "
+            f"{list(grid['v0_m_s'])} and phi_arm_deg {list(grid['phi_arm_deg'])}, fall.custom_scenarios "
+            f"{sorted(fall.get('custom_scenarios') or {})}"
+        )
