@@ -140,4 +140,3 @@ def validate_config(config: dict, schema_path: str | Path = SCHEMA_PATH) -> dict
         error = min(errors, key=lambda e: len(list(e.absolute_path)) * -1)
         raise ConfigError(f"config key {_key_path(error)}: {_alternatives_message(error) or error.message}")
     return filled
-
