@@ -1,38 +1,48 @@
-"""FE stage speed and mesh convergence (issue 4, "Speed"; docs/fe.md, "Measured").
+"""FE stage cost against mesh size, and mesh convergence (issue 4 "Speed", issue 12 item 3; docs/fe.md "Measured").
 
 Usage::
 
-    python benchmarks/bench_fe.py                 # default transient at ≈20k 10-node tets + cost at 10k/50k/200k
-    python benchmarks/bench_fe.py --sizes 20000   # only some sizes
-    python benchmarks/bench_fe.py --convergence   # Table 3 figures on three meshes of the same tube
-    python benchmarks/bench_fe.py --direct-steps 40  # also time direct Newmark steps
+    python benchmarks/bench_fe.py                     # one case at ≈15k / 50k / 200k 10-node tets + growth exponent
+    python benchmarks/bench_fe.py --sizes 15000       # only some sizes
+    python benchmarks/bench_fe.py --method direct     # force CHOLMOD (default: by size, dynamics.DIRECT_MAX_FREE_DOFS)
+    python benchmarks/bench_fe.py --no-outputs        # without writing the case's VTU frames and .inp deck
+    python benchmarks/bench_fe.py --convergence       # Table 3 figures on three meshes of the same tube
     python benchmarks/bench_fe.py --element-order 4 --sizes 200000  # 4-node tets
 
-Each size runs in a fresh interpreter so that its peak memory (max RSS) is its own.
-The load is a fall-like GRF (sine², 2400 N, peak at 73 ms, window 0.145 s as for
-scenario v1.5_phi15) sampled at the default Δt; geometry is a hollow bowed tube of
-radius size with E 600–12000 MPa per element (random) for the cost runs and
-varying smoothly along the axis for the convergence run.
+One case = what the ``fe_case`` rule does for one φ_arm: build the model, static solution, modes, modal
+transient, stresses and strains of every element at every step with the Table 3 statistics
+(``case.evaluate``), and, unless ``--no-outputs``, the files ``run_case`` writes (static.vtu, peaks.vtu, a VTU
+frame every ``export_every_n_steps``, series.pvd, model.inp) into a temporary directory. Each size runs in a
+fresh interpreter so that its peak memory (max RSS) is its own. The load is a fall-like GRF (sine², 2400 N,
+peak at 73 ms, window 0.145 s as for scenario v1.5_phi15) at the default Δt; the geometry is a hollow bowed
+tube of radius size with E 600–12000 MPa per element (random) for the cost runs and varying smoothly along
+the axis for the convergence run. The mesh (gmsh) is not timed.
+
+The growth exponent b of time ≈ a·n^b and of peak RSS is a least-squares fit over the sizes run.
+Timings taken while other jobs use the two cores are pessimistic.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import os
 import resource
 import subprocess
 import sys
+import tempfile
 import time
+from pathlib import Path
 
 import numpy as np
 
 from pipeline.config import validate_config
-from pipeline.fe import case, dynamics, geometry, loads
+from pipeline.fe import case, dynamics, export, geometry, loads
 from pipeline.fe import model as fe_model
 
 FE_SCHEMA = "config/schemas/fe.schema.yaml"
-#: gmsh size (mm) that gives about this many tets on the default tube
-SIZE_FOR_TETS = {10_000: 3.55, 20_000: 2.8, 50_000: 2.07, 200_000: 1.3}
+#: gmsh size (mm) that gives about this many tets on the default tube (15.7k, 52k, 206k measured)
+SIZE_FOR_TETS = {15_000: 3.25, 20_000: 2.8, 50_000: 2.16, 200_000: 1.3}
 
 
 def fall_like_grf(dt_s: float) -> loads.LoadHistory:
@@ -41,19 +51,26 @@ def fall_like_grf(dt_s: float) -> loads.LoadHistory:
     return loads.load_history(t_s, force_N, dt_s, 0.2)
 
 
-def tube(size_mm: float, phi_arm_deg: float, settings: dict, smooth: bool = False) -> fe_model.FEModel:
-    """The default bowed tube; E random per element (cost runs) or smooth along the axis (convergence)."""
+def tube_arrays(size_mm: float, smooth: bool = False) -> dict:
+    """Arrays of :func:`pipeline.fe.model.build_model` for the default bowed tube (E random or smooth)."""
     points, tets, axes = geometry.curved_tube(size_mm=size_mm)
     rng = np.random.default_rng(0)
     n = len(tets)
     E_MPa = geometry.axial_modulus_MPa(points, tets, axes["length_mm"]) if smooth else rng.uniform(600.0, 12000.0, n)
+    return {
+        "points_mm": points,
+        "tets": tets,
+        "E_MPa": E_MPa,
+        "nu": np.full(n, 0.3),
+        "density_kg_m3": rng.uniform(1000.0, 1900.0, n),
+        "axes": axes,
+    }
+
+
+def tube(size_mm: float, phi_arm_deg: float, settings: dict, smooth: bool = False) -> fe_model.FEModel:
+    """The default bowed tube, fixed over 10 mm proximally, loaded on the distal 5 mm."""
     return fe_model.build_model(
-        points,
-        tets,
-        E_MPa,
-        np.full(n, 0.3),
-        rng.uniform(1000.0, 1900.0, n),
-        axes,
+        **tube_arrays(size_mm, smooth),
         element_order=settings["element_order"],
         fixed_length_mm=settings["fixed_length_mm"],
         load_length_mm=settings["load_length_mm"],
@@ -61,34 +78,83 @@ def tube(size_mm: float, phi_arm_deg: float, settings: dict, smooth: bool = Fals
     )
 
 
-def one_size(n_tets: int, direct_steps: int, element_order: int) -> dict:
+def write_case_outputs(model, u_unit, response, summary, strains, history, settings, directory: Path) -> None:
+    """The files :func:`pipeline.fe.case.run_case` writes after ``evaluate``, with the same calls."""
+    points, tets = model.basis.mesh.p.T, model.basis.mesh.t.T
+    static_u = summary["peak_grf_N"] * u_unit
+    vertices = model.basis.mesh.nvertices
+    export.write_vtu(
+        directory / "static.vtu",
+        points,
+        tets,
+        {"displacement_mm": model.nodal(static_u)[:vertices]},
+        case.element_fields((model.strain_op @ static_u).reshape(-1, 6), model),
+    )
+    peak = summary["von_mises"]
+    step = peak["step"] if peak["robust_step"] is None else peak["robust_step"]
+    export.write_vtu(
+        directory / "peaks.vtu",
+        points,
+        tets,
+        {"displacement_mm": model.nodal(response.displacement_mm(step))[:vertices]},
+        case.element_fields(strains[:, step], model),
+    )
+    frames = []
+    (directory / "frames").mkdir()
+    for k in range(0, response.t_s.size, settings["export_every_n_steps"]):
+        name = f"frames/step_{k:05d}.vtu"
+        export.write_vtu(
+            directory / name,
+            points,
+            tets,
+            {"displacement_mm": model.nodal(response.displacement_mm(k))[:vertices]},
+            case.element_fields(strains[:, k], model),
+        )
+        frames.append((float(response.t_s[k]), name))
+    export.write_pvd(directory / "series.pvd", frames)
+    export.write_fe_model_inp(directory / "model.inp", model, history, output_every=settings["export_every_n_steps"])
+
+
+def one_size(n_tets: int, element_order: int, method: str, outputs: bool) -> dict:
     settings = validate_config({"element_order": element_order}, FE_SCHEMA)
     history = fall_like_grf(settings["dt_s"])
+    arrays = tube_arrays(SIZE_FOR_TETS[n_tets])
+    if method != "auto":
+        dynamics.DIRECT_MAX_FREE_DOFS = 0 if method == "iterative" else 10**12
     start = time.perf_counter()
-    model = tube(SIZE_FOR_TETS[n_tets], 30.0, settings)
+    model = fe_model.build_model(
+        **arrays,
+        element_order=element_order,
+        fixed_length_mm=settings["fixed_length_mm"],
+        load_length_mm=settings["load_length_mm"],
+        phi_arm_deg=30.0,
+    )
     built = time.perf_counter()
     u_unit, response, frequencies = dynamics.solve(model, history.t_s, history.force_N, settings)
     solved = time.perf_counter()
-    summary, _, _ = case.evaluate(model, u_unit, response, history, settings)
+    summary, _, strains = case.evaluate(model, u_unit, response, history, settings)
     evaluated = time.perf_counter()
-    out = {
+    if outputs:
+        with tempfile.TemporaryDirectory() as work:
+            write_case_outputs(model, u_unit, response, summary, strains, history, settings, Path(work))
+    written = time.perf_counter()
+    phases = getattr(dynamics, "PHASE_TIMES", {})
+    return {
         "tets": int(model.E_MPa.size),
         "dofs": int(model.basis.N),
         "steps": int(history.t_s.size - 1),
+        "solver": "two-level PCG" if model.free.size > getattr(dynamics, "DIRECT_MAX_FREE_DOFS", 10**12) else "CHOLMOD",
         "assembly_s": built - start,
-        "modal_transient_s": solved - built,
+        "solve_s": solved - built,
+        **{k if k.endswith("iterations") else f"{k}_s": v for k, v in phases.items()},
         "postprocess_s": evaluated - solved,
-        "total_s": evaluated - start,
-        "per_step_ms": 1e3 * (evaluated - built) / (history.t_s.size - 1),
+        "outputs_s": written - evaluated,
+        "total_s": written - start,
         "first_frequency_Hz": float(frequencies[0]),
         "robust_von_mises_MPa": summary["von_mises"]["robust_value"],
+        "max_von_mises_MPa": summary["von_mises"]["value"],
+        "peak_rss_MB": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0,
     }
-    if direct_steps:
-        t0 = time.perf_counter()
-        dynamics.transient_direct(model, history.t_s[: direct_steps + 1], history.force_N[: direct_steps + 1], 0.0, 0.0)
-        out["direct_per_step_ms"] = 1e3 * (time.perf_counter() - t0) / direct_steps
-    out["peak_rss_MB"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
-    return out
 
 
 def convergence(sizes_mm=(4.0, 3.0, 2.2)) -> None:
@@ -120,48 +186,50 @@ def convergence(sizes_mm=(4.0, 3.0, 2.2)) -> None:
         print(f"phi {phi:g}: change between the two finest meshes: σvM {dv:+.2f} %, ε {de:+.2f} %")
 
 
+def growth_exponent(sizes: list[float], values: list[float]) -> float:
+    """b of values ≈ a · sizes^b (least squares in log–log)."""
+    return float(np.polyfit(np.log(sizes), np.log(values), 1)[0])
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--sizes", type=int, nargs="*", default=[20_000, 10_000, 50_000, 200_000])
-    parser.add_argument("--direct-steps", type=int, default=0)
+    parser.add_argument("--sizes", type=int, nargs="*", default=[15_000, 50_000, 200_000])
     parser.add_argument("--convergence", action="store_true")
     parser.add_argument("--element-order", type=int, choices=(4, 10), default=10)
+    parser.add_argument("--method", choices=("auto", "direct", "iterative"), default="auto")
+    parser.add_argument("--no-outputs", action="store_true")
     parser.add_argument("--one", type=int, help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.one:
-        print(json.dumps(one_size(args.one, args.direct_steps, args.element_order)))
+        print(json.dumps(one_size(args.one, args.element_order, args.method, not args.no_outputs)))
         return
     if args.convergence:
         convergence()
         return
+    print(f"load average at start: {os.getloadavg()[0]:.1f} (2 cores; timings under load are pessimistic)")
+    results = []
     for n in args.sizes:
-        proc = subprocess.run(
-            [
-                sys.executable,
-                __file__,
-                "--one",
-                str(n),
-                "--direct-steps",
-                str(args.direct_steps),
-                "--element-order",
-                str(args.element_order),
-            ],
-            capture_output=True,
-            text=True,
-            check=True,
-        )
+        command = [sys.executable, __file__, "--one", str(n), "--element-order", str(args.element_order)]
+        command += ["--method", args.method] + (["--no-outputs"] if args.no_outputs else [])
+        proc = subprocess.run(command, capture_output=True, text=True, check=True)
         r = json.loads(proc.stdout.strip().splitlines()[-1])
-        line = (
-            f"≈{n:>7d} tets ({args.element_order}-node): {r['tets']} tets, {r['dofs']} DOFs, {r['steps']} steps | "
-            f"assembly {r['assembly_s']:.1f} s, "
-            f"modal transient {r['modal_transient_s']:.1f} s, post-processing {r['postprocess_s']:.1f} s, "
-            f"total {r['total_s']:.1f} s ({r['per_step_ms']:.1f} ms/step after assembly) | "
-            f"peak RSS {r['peak_rss_MB']:.0f} MB"
-            f" | f1 {r['first_frequency_Hz']:.1f} Hz"
+        results.append(r)
+        phases = ", ".join(f"{k[:-2]} {r[k]:.1f} s" for k in ("system_s", "static_s", "modes_s", "newmark_s") if k in r)
+        phases += "".join(f", {k.replace('_', ' ')} {r[k]}" for k in ("pcg_iterations", "lobpcg_iterations") if k in r)
+        print(
+            f"≈{n:>7d} tets ({args.element_order}-node): {r['tets']} tets, {r['dofs']} DOFs, {r['steps']} steps, "
+            f"{r['solver']} | assembly {r['assembly_s']:.1f} s, solve {r['solve_s']:.1f} s ({phases}), "
+            f"post-processing {r['postprocess_s']:.1f} s, outputs {r['outputs_s']:.1f} s, "
+            f"total {r['total_s']:.1f} s | peak RSS {r['peak_rss_MB']:.0f} MB | f1 {r['first_frequency_Hz']:.2f} Hz, "
+            f"robust σvM {r['robust_von_mises_MPa']:.2f} MPa | load average now {os.getloadavg()[0]:.1f}",
+            flush=True,
         )
-        if "direct_per_step_ms" in r:
-            line += f" | direct Newmark {r['direct_per_step_ms']:.1f} ms/step"
-        print(line, flush=True)
+    if len(results) > 1:
+        tets = [r["tets"] for r in results]
+        print(
+            f"growth exponent (time ∝ n^b): total {growth_exponent(tets, [r['total_s'] for r in results]):.2f}, "
+            f"peak RSS {growth_exponent(tets, [r['peak_rss_MB'] for r in results]):.2f}"
+        )
 
 
 if __name__ == "__main__":

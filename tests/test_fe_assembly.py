@@ -119,7 +119,8 @@ def test_two_level_solver_matches_cholmod_and_arpack(tube):
     assert relative(iterative.vectors[:, 0], direct.vectors[:, 0]) < 1e-8  # static unit response, PCG to 1e-10
     eq_direct = strain_stress.equivalent_strain(direct.element_strains(tube.strain_op), tube.nu)
     eq_iterative = strain_stress.equivalent_strain(iterative.element_strains(tube.strain_op), tube.nu)
-    assert relative(eq_iterative, eq_direct) < 1e-5
+    # a ringing response: mode-shape errors (≈ √ of the 1e-6 eigenvalue tolerance) show, far below truncation's 0.5 %
+    assert relative(eq_iterative, eq_direct) < 1e-4
     assert relative(iterative.max_displacement_mm(), direct.max_displacement_mm()) < 1e-6
 
 

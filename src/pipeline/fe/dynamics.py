@@ -35,7 +35,7 @@ from scipy.sparse.linalg import LinearOperator, eigsh
 
 from pipeline.fe import boundary, elasticity
 from pipeline.fe.model import FEModel
-from pipeline.fe.solver import RowSplit, TwoLevelSolver, factorize, lobpcg_lowest, one_blas_thread
+from pipeline.fe.solver import LOBPCG_ITERATIONS, RowSplit, TwoLevelSolver, factorize, lobpcg_lowest, one_blas_thread
 from pipeline.fe.strain_stress import StrainHistory
 from pipeline.logs import Progress
 
@@ -353,8 +353,13 @@ def _modal_cases(models, t_s, force_N, alpha_per_s, beta_s, n_modes, method="aut
         vectors = np.column_stack([u_unit[:, case], modes])
         responses.append(Response(t_s=np.asarray(t_s), vectors=vectors, coeffs=coeffs))
     phase("newmark")
+    iterations = ""
+    if isinstance(system, _TwoLevelSystem):
+        PHASE_TIMES["pcg_iterations"] = system.solver.iterations[-1]
+        PHASE_TIMES["lobpcg_iterations"] = LOBPCG_ITERATIONS[-1]
+        iterations = f" (PCG {system.solver.iterations[-1]}, LOBPCG {LOBPCG_ITERATIONS[-1]} iterations)"
     log.info(
-        "%s, %d load case(s): set-up %.1f s, static %.1f s, %d modes %.1f s, Newmark %.2f s",
+        "%s, %d load case(s): set-up %.1f s, static %.1f s, %d modes %.1f s, Newmark %.2f s%s",
         type(system).__name__.strip("_"),
         len(models),
         PHASE_TIMES["system"],
@@ -362,6 +367,7 @@ def _modal_cases(models, t_s, force_N, alpha_per_s, beta_s, n_modes, method="aut
         n_modes,
         PHASE_TIMES["modes"],
         PHASE_TIMES["newmark"],
+        iterations,
     )
     return responses, frequencies_Hz
 

@@ -46,17 +46,17 @@ def lame_parameters(E_MPa: np.ndarray, nu: np.ndarray) -> tuple[np.ndarray, np.n
 def vector_basis(mesh: MeshTet, element_order: int) -> Basis:
     """Vector-valued Lagrange basis: ``element_order`` 4 (linear) or 10 (quadratic tets).
 
-    It carries DOF numbering (``element_dofs``, ``N``), DOF locations
-    (``doflocs``) and element volumes (``dx``) with a one-point quadrature,
-    which is exact for volumes of straight-sided tets and 4× cheaper to set up
-    than the degree-2 rule; the matrices of this module integrate exactly with
-    their own quadrature. Assembling other forms on it with scikit-fem would
-    under-integrate: build a :class:`skfem.Basis` with the needed ``intorder``.
+    It carries the DOF numbering (``element_dofs``, ``N``) and the DOF
+    locations (``doflocs``) and no quadrature points: the matrices of this
+    module integrate exactly with their own reference tensors, and scikit-fem's
+    basis function values at 4 points per element would take 2.3 GB at 200k
+    10-node tets (0.6 GB at one point). To assemble other forms with scikit-fem,
+    build a :class:`skfem.Basis` with the needed ``intorder``.
     """
     if element_order not in ELEMENTS:
         raise ValueError(f"config key fe.element_order: {element_order} is not 4 or 10")
-    centroid = (np.full((3, 1), 0.25), np.array([1.0 / 6.0]))
-    return Basis(mesh, ElementVector(ELEMENTS[element_order]()), quadrature=centroid)
+    no_points = (np.zeros((3, 0)), np.zeros(0))
+    return Basis(mesh, ElementVector(ELEMENTS[element_order]()), quadrature=no_points)
 
 
 def _barycentric_nodes(element_order: int) -> list[tuple[int, ...]]:
@@ -316,7 +316,7 @@ def strain_operator(basis: Basis) -> sp.csr_matrix:
 
 def element_volumes_mm3(basis: Basis) -> np.ndarray:
     """Volume (mm³) of each element."""
-    return basis.dx.sum(axis=1)
+    return _all_gradients(basis.mesh)[1]
 
 
 def vertex_prolongation(basis: Basis) -> sp.csr_matrix:

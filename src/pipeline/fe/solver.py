@@ -68,6 +68,8 @@ MATMAT_THREADS = 2
 #: Chebyshev smoothing degree of the two-level V-cycle (28 PCG iterations to 1e-10 on 265k DOFs; 94 with
 #: one damped Jacobi step; 21 with degree 3 but more products per iteration)
 CHEBYSHEV_DEGREE = 2
+#: iterations of each :func:`lobpcg_lowest` call (for logs and benchmarks)
+LOBPCG_ITERATIONS: list[int] = []
 
 
 class RowSplit:
@@ -115,10 +117,10 @@ def nodal_block_inverse(matrix: sp.csr_matrix, constrained: np.ndarray) -> np.nd
     """
     n = matrix.shape[0]
     blocks = np.zeros((n // 3, 3, 3))
+    diagonals = {k: matrix.diagonal(k) for k in range(-2, 3)}  # entries (i, i + k), indexed by min(row, column)
     for a in range(3):
         for c in range(3):
-            diagonal = matrix.diagonal(c - a)  # entries (i, i + c − a), indexed by min(row, column)
-            blocks[:, a, c] = diagonal[np.arange(min(a, c), n - abs(c - a), 3)]
+            blocks[:, a, c] = diagonals[c - a][np.arange(min(a, c), n - abs(c - a), 3)]
     mask = constrained.reshape(-1, 3)
     blocks[mask[:, :, None] | mask[:, None, :]] = 0.0
     for a in range(3):
@@ -164,7 +166,14 @@ class TwoLevelSolver:
         self.coarse_matrix = sp.csr_matrix(coarse_matrix)
         self.coarse_solve = factorize(self.coarse_matrix)
         self.block_inverse = nodal_block_inverse(self.matrix.matrix, self.constrained)
-        self.lambda_max = 1.1 * self._largest_jacobi_eigenvalue()
+        # as a block-diagonal sparse matrix: one C product instead of a batched einsum (3× faster on 16 columns)
+        n_nodes = self.block_inverse.shape[0]
+        self.jacobi_matrix = sp.bsr_matrix(
+            (self.block_inverse, np.arange(n_nodes), np.arange(n_nodes + 1)), shape=matrix.shape
+        ).tocsr()
+        # Lanczos to ARPACK's tol 1e-2 came out 7.5 % low (2.66 against 2.88 converged) in 0.4 s where the
+        # converged value took 1.5 s: a generous margin costs 1–2 PCG iterations, too small a one 25
+        self.lambda_max = 1.25 * self._largest_jacobi_eigenvalue()
         self.iterations: list[int] = []
         self.kind = "vcycle"
 
@@ -182,10 +191,10 @@ class TwoLevelSolver:
         return self.mask(self.matrix @ X)
 
     def _largest_jacobi_eigenvalue(self) -> float:
-        """Largest eigenvalue of D⁻¹K (D the nodal blocks) by Lanczos, to ≈ 1 %.
+        """Largest eigenvalue of D⁻¹K (D the nodal blocks) by a few Lanczos steps (within ≈ 10 %).
 
         Chebyshev smoothing must not underestimate it: 8 power iterations gave
-        2.43 where the value is ≈ 2.8, and PCG then needed 51 iterations instead of 25.
+        2.43 where the value is 2.88, and PCG then needed 51 iterations instead of 25.
         """
         free = ~self.constrained
         n = int(free.sum())
@@ -213,8 +222,8 @@ class TwoLevelSolver:
         return float(values[0])
 
     def jacobi(self, R: np.ndarray) -> np.ndarray:
-        blocks = R.reshape((-1, 3) + R.shape[1:])
-        return np.einsum("nac,nc...->na...", self.block_inverse, blocks).reshape(R.shape)
+        """D⁻¹ R, D the 3 × 3 nodal diagonal blocks of K."""
+        return self.jacobi_matrix @ R
 
     def _chebyshev(self, R: np.ndarray, X: np.ndarray | None) -> np.ndarray:
         """``CHEBYSHEV_DEGREE`` Chebyshev steps for K X = R on [λmax/30, λmax] of D⁻¹K."""
@@ -297,7 +306,7 @@ def lobpcg_lowest(
     precondition: Callable,
     X: np.ndarray,
     n_wanted: int,
-    eigenvalue_rtol: float = 1e-7,
+    eigenvalue_rtol: float = 1e-6,
     maxiter: int = 60,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Lowest eigenpairs of K x = λ M x by LOBPCG (Knyazev 2001) from a good initial block.
@@ -323,50 +332,62 @@ def lobpcg_lowest(
         If not converged within ``maxiter`` iterations.
     """
 
+    def gram(blocks_a, blocks_b):
+        return np.block([[a.T @ b for b in blocks_b] for a in blocks_a])
+
     def rayleigh_ritz(S, KS, MS):
-        gram_K, gram_M = S.T @ KS, S.T @ MS
+        """Ritz values and coefficients on the basis given as lists of blocks (no (n × 3m) copy is formed)."""
+        gram_K, gram_M = gram(S, KS), gram(S, MS)
         return scipy.linalg.eigh(0.5 * (gram_K + gram_K.T), 0.5 * (gram_M + gram_M.T))
 
+    def combine(blocks, C):
+        out, start = None, 0
+        for block in blocks:
+            part = block @ C[start : start + block.shape[1]]
+            out = part if out is None else out + part
+            start += block.shape[1]
+        return out
+
     def m_orthonormal(W, MW, KW):
-        gram = W.T @ MW
-        values, vectors = np.linalg.eigh(0.5 * (gram + gram.T))
+        gram_M = W.T @ MW
+        values, vectors = np.linalg.eigh(0.5 * (gram_M + gram_M.T))
         keep = values > values.max() * 1e-12
         T = vectors[:, keep] / np.sqrt(values[keep])
         return W @ T, MW @ T, KW @ T
 
     m = X.shape[1]
     X, MX, KX = m_orthonormal(X, mass @ X, matrix @ X)
-    values, C = rayleigh_ritz(X, KX, MX)
+    values, C = rayleigh_ritz([X], [KX], [MX])
     m = min(m, values.size)
     X, KX, MX, values = X @ C[:, :m], KX @ C[:, :m], MX @ C[:, :m], values[:m]
     P = KP = MP = None
     error_estimate = np.full(m, np.inf)
     change = np.full(n_wanted, np.inf)
-    for _ in range(maxiter):
+    for iteration in range(maxiter):
         active = error_estimate >= 0.1 * eigenvalue_rtol
         R = KX[:, active] - MX[:, active] * values[active]
         W = precondition(R)
         error_estimate[active] = np.abs(np.einsum("ij,ij->j", R, W)) / np.abs(values[active])
+        del R
         if np.all(error_estimate[:n_wanted] < eigenvalue_rtol) and np.all(change < 10.0 * eigenvalue_rtol):
+            LOBPCG_ITERATIONS.append(iteration)
             return values[:n_wanted], X[:, :n_wanted]
-        W = W - X @ (MX.T @ W)  # M-orthogonal to X
+        W -= X @ (MX.T @ W)  # M-orthogonal to X
         W, MW, KW = m_orthonormal(W, mass @ W, matrix @ W)
-        blocks = [(X, KX, MX), (W, KW, MW)]
+        S, KS, MS = [X, W], [KX, KW], [MX, MW]
         if P is not None:
             P, MP, KP = m_orthonormal(P, MP, KP)
-            blocks.append((P, KP, MP))
-        S, KS, MS = (np.hstack([b[i] for b in blocks]) for i in range(3))
+            S, KS, MS = S + [P], KS + [KP], MS + [MP]
         try:
             new_values, C = rayleigh_ritz(S, KS, MS)
         except np.linalg.LinAlgError:  # ill-conditioned Gram matrix: restart without the P block
-            keep = X.shape[1] + W.shape[1]
-            S, KS, MS = S[:, :keep], KS[:, :keep], MS[:, :keep]
+            S, KS, MS = S[:2], KS[:2], MS[:2]
             new_values, C = rayleigh_ritz(S, KS, MS)
         C = C[:, :m]
-        C_rest = C.copy()
-        C_rest[: X.shape[1]] = 0.0
-        P, KP, MP = S @ C_rest, KS @ C_rest, MS @ C_rest
-        X, KX, MX = S @ C, KS @ C, MS @ C
+        rest = C[X.shape[1] :]  # the W and P parts: the next search direction
+        P, KP, MP = combine(S[1:], rest), combine(KS[1:], rest), combine(MS[1:], rest)
+        X, KX, MX = X @ C[: X.shape[1]] + P, KX @ C[: X.shape[1]] + KP, MX @ C[: X.shape[1]] + MP
+        del S, KS, MS, W, KW, MW
         change = np.abs(new_values[:n_wanted] / values[:n_wanted] - 1.0)
         values = new_values[:m]
     raise RuntimeError(f"LOBPCG did not converge in {maxiter} iterations")
