@@ -84,7 +84,7 @@ def test_paper_literal_protocol_follows_the_papers_trend_with_phi(radial_neck):
 def test_paper_literal_von_mises_within_a_factor_of_2_5_of_table3(radial_neck, phi):
     """The issue asks for a factor of 2 (goal ±30 %); measured, and reported in docs/fe.md as a miss at 30°.
 
-    ours / paper: 0.52–0.54 at 0°, 0.67–0.73 at 15°, 0.46–0.51 at 30° over the phantom meshes the
+    ours / paper: 0.51–0.54 at 0°, 0.66–0.73 at 15°, 0.46–0.51 at 30° over the phantom meshes the
     upstream stages produced while this was written (the maximum sits at the edge of the fixed region, so
     it moves by ±5 % with the mesh). The few millimetres of bone between the radial head and its neck carry
     less bending than the paper's model did; the band is located by rule and never adjusted to the paper.
@@ -105,7 +105,7 @@ def test_physiological_failure_load_and_fracture_site_against_burkhart_and_colle
     eligible = model.robust_elements(fe["robust"]["end_margin_mm"])
     worst = np.flatnonzero(eligible)[np.argmax(eq[eligible])]
     site_mm = model.length_mm - model.axial_mm[worst]
-    # Colles: 10–40 mm. Measured 34 and 40 mm on two upstream meshes: the phantom's strain plateau spans the
+    # Colles: 10–40 mm. Measured 31, 34 and 40 mm on three upstream meshes: the phantom's strain plateau spans the
     # metaphysis-shaft transition, 30–45 mm from the articular surface, and the site is one element's centroid
     # (3 mm mesh), hence 5 mm of slack beyond the clinical range.
     assert COLLES_SITE_MM[0] <= site_mm <= COLLES_SITE_MM[1] + 5.0
