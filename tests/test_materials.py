@@ -8,6 +8,7 @@ import pytest
 
 from pipeline.ct.volume_io import write_volume
 from pipeline.mesh.materials import (
+    LAW_KEYS,
     LAW_PRESETS,
     bin_materials,
     density_kg_m3,
@@ -65,14 +66,7 @@ def test_presets_at_their_reference_densities(settings):
     assert modulus_MPa(1000.0 / 0.6, keller) == pytest.approx(10500.0)  # ρ_ash = 1 g/cm³
     custom = dict(
         zip(
-            (
-                "density_slope_kg_m3",
-                "density_intercept_kg_m3",
-                "modulus_coefficient_MPa",
-                "modulus_exponent",
-                "modulus_density_unit_kg_m3",
-                "modulus_density_factor",
-            ),
+            LAW_KEYS,
             LAW_PRESETS["rho1995"],
         )
     )
