@@ -88,10 +88,10 @@ class RowSplit:
         self.parts = []
         for r0, r1 in zip(bounds[:-1], bounds[1:]):
             lo, hi = self.matrix.indptr[r0], self.matrix.indptr[r1]
-            part = sp.csr_matrix(
-                (self.matrix.data[lo:hi], self.matrix.indices[lo:hi], self.matrix.indptr[r0 : r1 + 1] - lo),
-                shape=(r1 - r0, self.shape[1]),
-            )
+            # arrays set after construction: scipy's constructor would copy a view of less than half its base
+            part = sp.csr_matrix((r1 - r0, self.shape[1]), dtype=self.matrix.dtype)
+            part.data, part.indices = self.matrix.data[lo:hi], self.matrix.indices[lo:hi]
+            part.indptr = self.matrix.indptr[r0 : r1 + 1] - lo
             self.parts.append((r0, r1, part))
 
     def __matmul__(self, X: np.ndarray) -> np.ndarray:
