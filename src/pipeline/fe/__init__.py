@@ -4,7 +4,7 @@ One concept per module:
 
 - :mod:`~pipeline.fe.errors` – the stage's input error type;
 - :mod:`~pipeline.fe.elasticity` – bases, stiffness/mass assembly, element strain operator;
-- :mod:`~pipeline.fe.solver` – sparse Cholesky factorisation (CHOLMOD);
+- :mod:`~pipeline.fe.solver` – sparse Cholesky factorisation (CHOLMOD), two-level PCG and LOBPCG for large models;
 - :mod:`~pipeline.fe.boundary` – bone axial coordinate, fixed DOFs, loaded faces, load vector;
 - :mod:`~pipeline.fe.sites` – load sites on the geometry: area profile, radial neck, articular surface, fossae;
 - :mod:`~pipeline.fe.protocols` – load protocols (radial neck, distal articular, physiological): the model of each;

@@ -6,6 +6,11 @@ CHOLMOD (scikit-sparse) was chosen over SuperLU and PARDISO by measurement
 reused for every time step, so its cost is paid once per analysis. METIS
 ordering gave 7 % less fill than AMD on the phantom radius and skips the
 second analysis CHOLMOD's default ordering runs.
+
+For 10-node models too large to factorise (the factor of a 943k-DOF stiffness
+held 916 M non-zeros, 7.3 GB) :class:`TwoLevelSolver` solves K by PCG with a
+two-level preconditioner and :func:`lobpcg_lowest` finds the lowest modes
+(docs/decisions.md, "FE at 200k elements").
 """
 
 from __future__ import annotations
