@@ -4,11 +4,14 @@ from __future__ import annotations
 
 from functools import cache
 
+import numpy as np
 import pytest
 from mesh_helpers import segment
 
 from pipeline.config import validate_config
 from pipeline.ct.phantom import forearm_phantom
+from pipeline.fe import geometry
+from pipeline.fe.model import build_model
 from pipeline.mesh.surface import bone_surface
 from pipeline.mesh.tetmesh import tetrahedralize
 
@@ -77,3 +80,25 @@ def phantom_surface():
 @pytest.fixture(scope="session")
 def phantom_mesh():
     return _mesh()
+
+
+@pytest.fixture(scope="module")
+def tube():
+    """A bowed hollow tube with random heterogeneous E and density, 10-node, loaded at φ_arm 30° (FE tests)."""
+    points, tets, axes = geometry.curved_tube(
+        outer_radius_mm=8.0, inner_radius_mm=4.0, length_mm=120.0, bow_mm=5.0, size_mm=4.0
+    )
+    rng = np.random.default_rng(3)
+    n = len(tets)
+    return build_model(
+        points,
+        tets,
+        rng.uniform(600.0, 12000.0, n),
+        np.full(n, 0.3),
+        rng.uniform(1000.0, 1900.0, n),
+        axes,
+        element_order=10,
+        fixed_length_mm=8.0,
+        load_length_mm=4.0,
+        phi_arm_deg=30.0,
+    )

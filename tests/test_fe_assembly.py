@@ -18,7 +18,6 @@ from skfem import Basis, BilinearForm, ElementTetP0, ElementVector, MeshTet
 from skfem.helpers import ddot, sym_grad, trace
 
 from pipeline.fe import boundary, dynamics, elasticity, geometry, statistics, strain_stress
-from pipeline.fe.model import build_model
 
 RAYLEIGH_ALPHA_PER_S, RAYLEIGH_BETA_S = 20.0, 1e-5
 
@@ -86,27 +85,6 @@ def test_four_node_stiffness_is_the_galerkin_projection_of_the_ten_node_one(mesh
     K4 = elasticity.stiffness_matrix(elasticity.vector_basis(mesh, 4), E, nu)
     P = elasticity.vertex_prolongation(elasticity.vector_basis(mesh, 10))
     assert relative(P.T @ K10 @ P, K4) < 1e-13
-
-
-@pytest.fixture(scope="module")
-def tube():
-    points, tets, axes = geometry.curved_tube(
-        outer_radius_mm=8.0, inner_radius_mm=4.0, length_mm=120.0, bow_mm=5.0, size_mm=4.0
-    )
-    rng = np.random.default_rng(3)
-    n = len(tets)
-    return build_model(
-        points,
-        tets,
-        rng.uniform(600.0, 12000.0, n),
-        np.full(n, 0.3),
-        rng.uniform(1000.0, 1900.0, n),
-        axes,
-        element_order=10,
-        fixed_length_mm=8.0,
-        load_length_mm=4.0,
-        phi_arm_deg=30.0,
-    )
 
 
 def test_two_level_solver_matches_cholmod_and_arpack(tube):

@@ -11,27 +11,6 @@ from pipeline.fe.model import build_model
 RAYLEIGH_ALPHA_PER_S, RAYLEIGH_BETA_S = 20.0, 1e-5
 
 
-@pytest.fixture(scope="module")
-def tube():
-    points, tets, axes = geometry.curved_tube(
-        outer_radius_mm=8.0, inner_radius_mm=4.0, length_mm=120.0, bow_mm=5.0, size_mm=4.0
-    )
-    rng = np.random.default_rng(3)
-    n = len(tets)
-    return build_model(
-        points,
-        tets,
-        rng.uniform(600.0, 12000.0, n),
-        np.full(n, 0.3),
-        rng.uniform(1000.0, 1900.0, n),
-        axes,
-        element_order=10,
-        fixed_length_mm=8.0,
-        load_length_mm=4.0,
-        phi_arm_deg=30.0,
-    )
-
-
 def pulse(first_period_s: float):
     """A sine² pulse one first-mode period long: short enough to ring the bone, unlike a fall's GRF."""
     duration_s = first_period_s
