@@ -46,14 +46,14 @@ def test_every_rule_fingerprints_its_own_script():
 
 def test_editing_a_reached_module_changes_the_fingerprint(tmp_path, monkeypatch):
     # A copy of the package, so that the edit happens in a module the script reaches only indirectly
-    # (fe_case → fe.case → fe.export → calculix.inp → tetra).
+    # (fe_protocol → fe.case → fe.export → calculix.inp → tetra).
     import shutil
 
     shutil.copytree(REPO / "src" / "pipeline", tmp_path / "pipeline")
     monkeypatch.syspath_prepend(str(tmp_path))
     for name in [m for m in sys.modules if m == "pipeline" or m.startswith("pipeline.")]:
         monkeypatch.delitem(sys.modules, name)
-    script = REPO / "workflow" / "scripts" / "fe_case.py"
+    script = REPO / "workflow" / "scripts" / "fe_protocol.py"
     before = script_code_version(script)
     assert "pipeline.tetra" in imported_modules(script)
     (tmp_path / "pipeline" / "tetra.py").write_text((tmp_path / "pipeline" / "tetra.py").read_text() + "\n# edited\n")

@@ -13,7 +13,7 @@ from test_fe_inputs import grf_table
 
 from pipeline.config import validate_config
 from pipeline.fe import geometry
-from pipeline.fe.case import run_case
+from pipeline.fe.case import CASE_OUTPUTS, run_protocol
 from pipeline.fe.errors import FEInputError
 from pipeline.fe.table3 import PAPER_TABLE3, markdown, table3, table_row, verdict, write_table3
 
@@ -47,29 +47,28 @@ def inputs(tmp_path_factory):
     return root
 
 
-def run(inputs, out, phi, cfg, mesh="radius.vtu", scenario="v1.5_phi15"):
-    return run_case(
+def run(inputs, outs, phis, cfg, mesh="radius.vtu", scenario="v1.5_phi15"):
+    """Cases at each of ``phis`` from one solved model, case k's files in ``outs[k]``."""
+    files = dict(zip(CASE_OUTPUTS, ("summary.json", "history.csv", *OUTPUTS[2:], "frames", "model.inp"), strict=True))
+    return run_protocol(
         str(inputs / mesh),
         str(inputs / "bone_axes.json"),
-        str(inputs / "grf.csv"),
         cfg,
-        phi,
         "distal_articular",  # the tube has no radial head: loaded on its distal end
-        scenario,
-        *(str(out / name) for name in OUTPUTS),
-        str(out / "frames"),
-        str(out / "model.inp"),
+        [{"name": f"distal_articular_phi{phi:g}", "scenario": scenario, "phi_arm_deg": phi} for phi in phis],
+        [str(inputs / "grf.csv")] * len(phis),
+        {key: [str(out / name) for out in outs] for key, name in files.items()},
+        str(outs[0] / "solved.npz"),
     )
 
 
 @pytest.fixture(scope="module")
 def cases(inputs, tmp_path_factory):
     cfg = settings(dt_s=0.002, load_protocols=["distal_articular"])
-    out = {}
-    for phi in (0.0, 30.0):
-        directory = tmp_path_factory.mktemp(f"phi{phi:g}")
-        out[phi] = (directory, run(inputs, directory, phi, cfg))
-    return cfg, out
+    phis = (0.0, 30.0)
+    directories = [tmp_path_factory.mktemp(f"phi{phi:g}") for phi in phis]
+    summaries = run(inputs, directories, phis, cfg)
+    return cfg, {phi: (d, summary) for phi, d, summary in zip(phis, directories, summaries, strict=True)}
 
 
 def test_case_writes_every_output_and_a_paraview_series(cases):
@@ -183,7 +182,7 @@ def test_table3_md_shows_the_papers_numbers_only_beside_rows_with_the_papers_loa
 
 def test_same_inputs_give_byte_identical_outputs(inputs, cases, tmp_path):
     cfg, out = cases
-    run(inputs, tmp_path, 30.0, cfg)
+    run(inputs, [tmp_path], [30.0], cfg)
     for name in ("summary.json", "history.csv", "peaks.vtu", "frames/step_00010.vtu"):
         assert (tmp_path / name).read_bytes() == (out[30.0][0] / name).read_bytes()
 
@@ -193,5 +192,5 @@ def test_bad_mesh_fails_before_writing_anything(inputs, tmp_path):
     mesh.cell_data["E_MPa"][0][10] = -1.0
     meshio.write(inputs / "bad.vtu", mesh)
     with pytest.raises(FEInputError, match="bad.vtu: cell data E_MPa"):
-        run(inputs, tmp_path / "out", 0.0, settings(dt_s=0.002), mesh="bad.vtu")
+        run(inputs, [tmp_path / "out"], [0.0], settings(dt_s=0.002), mesh="bad.vtu")
     assert not (tmp_path / "out").exists()

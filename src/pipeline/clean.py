@@ -19,7 +19,7 @@ DATASET_PARTS = ("ct", "segmentation", "mesh", "fe", "tables")
 # Folders of results/ that are not datasets.
 NOT_DATASETS = {"fall", "benchmarks", "sensitivity"}
 # A folder of results/fall/ is a scenario's, one of results/<dataset>/fe/ an FE case's, only if it holds one of
-# the files the fall_simulate / fe_case rules write there: anything else (figures/, a later stage's folder) stays.
+# the files the fall_simulate / fe_protocol rules write there: anything else (figures/, a later stage's folder) stays.
 SCENARIO_FILES = ("grf.csv",)
 CASE_FILES = ("summary.json", "history.csv", "static.vtu", "peaks.vtu", "series.pvd", "frames", "model.inp")
 
@@ -50,6 +50,7 @@ def stale_outputs(
     datasets: list[str],
     phantom_datasets: list[str],
     fe_cases: list[str],
+    fe_protocols: list[str] = (),
 ) -> list[Path]:
     """Files and folders under ``root`` written for scenarios, FE cases or datasets no longer configured.
 
@@ -57,9 +58,10 @@ def stale_outputs(
     ----------
     root : path
         The workflow's working directory (holding ``results/``, ``logs/``, ``resources/``).
-    fall_scenarios, datasets, phantom_datasets, fe_cases : list of str
-        What the current configuration asks for (``FALL_SCENARIOS``, ``DATASETS``, ``PHANTOM_DATASETS`` and the
-        case names of ``FE_CASES`` in ``workflow/rules/common.smk``).
+    fall_scenarios, datasets, phantom_datasets, fe_cases, fe_protocols : list of str
+        What the current configuration asks for (``FALL_SCENARIOS``, ``DATASETS``, ``PHANTOM_DATASETS``, the
+        case names of ``FE_CASES`` and ``FE_LOAD_PROTOCOLS`` in ``workflow/rules/common.smk``). Logs and
+        benchmarks of the one-job-per-case FE rule of earlier versions (``fe_case_*``) are always stale.
 
     Returns
     -------
@@ -79,7 +81,7 @@ def stale_outputs(
     """
     root = Path(root)
     results, logs, benchmarks = root / "results", root / "logs", root / "results" / "benchmarks"
-    scenarios, keep_datasets, cases = set(fall_scenarios), set(datasets), set(fe_cases)
+    scenarios, keep_datasets, cases, protocols = set(fall_scenarios), set(datasets), set(fe_cases), set(fe_protocols)
     stale = [p for p in _subdirs(results / "fall", SCENARIO_FILES) if p.name not in scenarios]
     for folder in _subdirs(results):
         if folder.name in NOT_DATASETS or folder.name in keep_datasets:
@@ -89,8 +91,10 @@ def stale_outputs(
             stale += [p for p in (logs / folder.name, benchmarks / folder.name) if p.is_dir()]
     for dataset in datasets:
         stale += [p for p in _subdirs(results / dataset / "fe", CASE_FILES) if p.name not in cases]
-        stale += _matching(logs / dataset, "fe_case_", ".log", cases)
-        stale += _matching(benchmarks / dataset, "fe_case_", ".tsv", cases)
+        stale += _matching(results / dataset / "fe" / "solved", "", ".npz", protocols)
+        for folder, suffix in ((logs / dataset, ".log"), (benchmarks / dataset, ".tsv")):
+            stale += _matching(folder, "fe_case_", suffix, set())
+            stale += _matching(folder, "fe_protocol_", suffix, protocols)
     stale += [p for p in _subdirs(root / "resources" / "phantom") if p.name not in set(phantom_datasets)]
     return sorted(set(stale))
 

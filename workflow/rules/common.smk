@@ -4,7 +4,14 @@ import re
 import sys
 
 from pipeline.fall.scenarios import FIGURE_FILES, person_names, scenario_names
-from pipeline.fe.cases import cases_of, check_fe_scenarios, fe_case_scenarios
+from pipeline.fe.cases import (
+    case_labels,
+    cases_of,
+    check_fe_scenarios,
+    fe_case_scenarios,
+    grid_scenarios,
+    protocol_cases,
+)
 from pipeline.fe.protocols import PAPER_LITERAL, table3_name
 from pipeline.codeversion import script_code_version
 from pipeline.provenance import config_checksum
@@ -134,6 +141,25 @@ except ValueError as err:
     sys.exit(f"config/config.yaml: {err}")
 FE_CASES = fe_case_scenarios(config["fe"])
 FE_LOAD_PROTOCOLS = list(config["fe"]["load_protocols"])
+# every v0 × φ_arm fall scenario, each loaded by its own GRF on every protocol's solved model
+FE_RISK_MAP_SCENARIOS = grid_scenarios(config["fall"])
+
+
+def fe_case_paths(name):
+    """Output paths ``results/{dataset}/fe/<case>/<name>`` of fe_protocol, one for each case of ``{protocol}``."""
+    return [
+        f"results/{{dataset}}/fe/{{protocol}}_{label}/{name}"
+        for label in case_labels(config["fe"])
+    ]
+
+
+def fe_case_outputs(key, dataset):
+    """Output ``key`` of rule fe_protocol for every FE case of ``dataset``, in the order of FE_CASES."""
+    return [
+        path.format(dataset=dataset, protocol=protocol)
+        for protocol in FE_LOAD_PROTOCOLS
+        for path in getattr(rules.fe_protocol.output, key)
+    ]
 
 
 def fe_protocol_files(template):
@@ -164,7 +190,8 @@ def fe_sensitivity_csv():
 
 
 def fe_case_mem_mb():
-    """Memory request of one FE case: peak RSS ≈ 0.95 GB at 15k, 4.3 GB at 57k 10-node tets (bench_fe.py)."""
+    """Memory request of one FE model and its cases: peak RSS ≈ 0.95 GB at 15k, 4.3 GB at 57k 10-node tets
+    (bench_fe.py)."""
     elements = config["mesh"]["target_elements"]
     if elements is None:  # "what the surface gives": no estimate before meshing
         return 8000
@@ -181,6 +208,7 @@ def current_outputs():
         "datasets": DATASETS,
         "phantom_datasets": PHANTOM_DATASETS,
         "fe_cases": list(FE_CASES),
+        "fe_protocols": FE_LOAD_PROTOCOLS,
     }
 
 
@@ -238,7 +266,12 @@ def mesh_targets():
 def fe_targets():
     return [
         *expand(rules.fe_table3.output, dataset=DATASETS),
-        *expand(rules.fe_case.output.series, dataset=DATASETS, case=list(FE_CASES)),
+        *[path for dataset in DATASETS for path in fe_case_outputs("series", dataset)],
+        *(
+            expand(rules.fe_risk_map.output, dataset=DATASETS)
+            if FE_RISK_MAP_SCENARIOS
+            else []
+        ),
         *(
             expand(rules.fe_sensitivity.output.csv, dataset=DATASETS)
             if PAPER_LITERAL in FE_LOAD_PROTOCOLS

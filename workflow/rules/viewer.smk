@@ -8,21 +8,11 @@ rule viewer:
         axes=rules.mesh_volume.output.axes,
         volume=rules.ct_ingest.output.volume,
         mask=rules.mesh_segment.output.mask,
-        summaries=lambda w: expand(
-            rules.fe_case.output.summary, dataset=w.dataset, case=list(FE_CASES)
-        ),
-        histories=lambda w: expand(
-            rules.fe_case.output.history, dataset=w.dataset, case=list(FE_CASES)
-        ),
-        series=lambda w: expand(
-            rules.fe_case.output.series, dataset=w.dataset, case=list(FE_CASES)
-        ),
-        frames=lambda w: expand(
-            rules.fe_case.output.frames, dataset=w.dataset, case=list(FE_CASES)
-        ),
-        peaks=lambda w: expand(
-            rules.fe_case.output.peaks, dataset=w.dataset, case=list(FE_CASES)
-        ),
+        summaries=lambda w: fe_case_outputs("summary", w.dataset),
+        histories=lambda w: fe_case_outputs("history", w.dataset),
+        series=lambda w: fe_case_outputs("series", w.dataset),
+        frames=lambda w: fe_case_outputs("frames", w.dataset),
+        peaks=lambda w: fe_case_outputs("peaks", w.dataset),
         grf=rules.fall_simulate.output.grf,
         bundle=VIEWER_BUNDLE,
     output:

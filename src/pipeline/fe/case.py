@@ -1,8 +1,9 @@
-"""One FE case: the radius under one GRF history in one direction (static + transient).
+"""FE cases: the radius under a GRF history in a direction (static + transient).
 
-:func:`run_case` is what the workflow calls; :func:`evaluate` turns a solved
-response into the per-step histories, the peaks and the fields that Table 3,
-the figures and ParaView use.
+:func:`run_protocol` is what the workflow calls: every case of one load
+protocol from one solved model; :func:`evaluate` turns a case's response into
+the per-step histories, the peaks and the fields that Table 3, the figures and
+ParaView use.
 """
 
 from __future__ import annotations
@@ -14,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from pipeline.fe import dynamics, export, loads, protocols, statistics
+from pipeline.fe import boundary, dynamics, export, loads, protocols, statistics, superposition
 from pipeline.fe import model as fe_model
 from pipeline.fe.solver import one_blas_thread
 from pipeline.fe.strain_stress import equivalent_strain, principal_strains
@@ -221,84 +222,107 @@ def _vertex_fields(model: fe_model.FEModel, u_mm: np.ndarray) -> dict:
     return {"displacement_mm": model.nodal(u_mm)[: model.basis.mesh.nvertices]}
 
 
-def run_case(
+#: The files written per case (keys of ``case_outputs`` in :func:`run_protocol`).
+CASE_OUTPUTS = ("summary", "history", "static", "peaks", "series", "frames", "inp")
+
+
+def run_protocol(
     mesh_vtu: str,
     bone_axes_json: str,
-    grf_csv: str,
     settings: dict,
-    phi_arm_deg: float,
     load_protocol: str,
-    scenario: str,
-    summary_json: str,
-    history_csv: str,
-    static_vtu: str,
-    peaks_vtu: str,
-    series_pvd: str,
-    frames_dir: str,
-    model_inp: str,
-) -> dict:
-    """Run one case from files to files.
+    cases: list[dict],
+    grf_csvs: list[str],
+    case_outputs: dict[str, list[str]],
+    solved_npz: str,
+) -> list[dict]:
+    """Every case of one load protocol from one assembled and solved model, files to files.
+
+    The model is assembled, K factorised and the modes extracted once; each
+    case's response is the superposition of the three unit-load responses
+    and the modes (:mod:`pipeline.fe.superposition`), equal to a solve of
+    that case alone.
 
     Parameters
     ----------
-    mesh_vtu, bone_axes_json, grf_csv : str
+    mesh_vtu, bone_axes_json : str
         Inputs (docs/architecture.md).
     settings : dict
         The validated ``fe`` config block.
-    phi_arm_deg : float
-        GRF direction relative to the long axis (degrees).
     load_protocol : str
         Where the bone is fixed and loaded (:mod:`pipeline.fe.protocols`).
-    scenario : str
-        Name of the fall scenario whose GRF ``grf_csv`` holds (recorded in the summary).
-    summary_json, history_csv, static_vtu, peaks_vtu, series_pvd : str
-        Outputs; ``frames_dir`` receives the VTU frames that ``series_pvd`` lists.
-    model_inp : str
-        The same model, load history and ``*DYNAMIC`` step as a CalculiX/Abaqus deck.
+    cases : list of dict
+        ``name``, ``scenario`` (the fall scenario whose GRF loads it) and ``phi_arm_deg`` (GRF direction
+        relative to the long axis, degrees) of each case.
+    grf_csvs : list of str
+        The GRF history of each case, in the order of ``cases``.
+    case_outputs : dict
+        For each of :data:`CASE_OUTPUTS`, one path per case: ``summary`` JSON, ``history`` CSV, ``static``
+        and ``peaks`` VTU, the ParaView ``series`` (PVD) and the ``frames`` folder it lists, and ``inp``, the
+        same model, load history and ``*DYNAMIC`` step as a CalculiX/Abaqus deck.
+    solved_npz : str
+        The solved model for the fracture-risk map (:func:`pipeline.fe.superposition.save`).
 
     Returns
     -------
-    dict
-        The summary written to ``summary_json``.
+    list of dict
+        The summaries written.
     """
     started = time.perf_counter()
     # scikit-fem logs every basis and assembly at INFO, burying this stage's own lines in the rule log
     logging.getLogger("skfem").setLevel(logging.WARNING)
     arrays = fe_model.read_mesh(mesh_vtu)
     axes = fe_model.read_axes(bone_axes_json)
-    t_grf, f_grf = loads.read_grf(grf_csv)
-    history_in = loads.load_history(t_grf, f_grf, settings["dt_s"], settings["end_fraction_of_peak"])
-    model, site = protocols.protocol_model(arrays, axes, settings, load_protocol, phi_arm_deg, source=str(mesh_vtu))
+    model, site = protocols.protocol_model(arrays, axes, settings, load_protocol, 0.0, source=str(mesh_vtu))
     log.info(
-        "%s: fixed up to %.1f mm, loaded %.1f–%.1f mm from the proximal end",
+        "%s: fixed up to %.1f mm, loaded %.1f–%.1f mm from the proximal end; %d elements, %d DOFs, assembled in %.1f s",
         load_protocol,
         site["fixed_to_mm"],
         site["load_from_mm"],
         site["load_to_mm"],
-    )
-    log.info(
-        "model assembled in %.1f s: %d elements, %d DOFs, %d steps of %g s",
-        time.perf_counter() - started,
         model.E_MPa.size,
         model.basis.N,
-        history_in.t_s.size - 1,
-        history_in.dt_s,
-    )
-    u_unit, response, frequencies_Hz = dynamics.solve(model, history_in.t_s, history_in.force_N, settings)
-    log.info(
-        "solved (%s, %d modes: first %.1f Hz) at %.1f s",
-        settings["method"],
-        frequencies_Hz.size,
-        frequencies_Hz[0],
         time.perf_counter() - started,
     )
+    unit = superposition.unit_responses(model, settings["n_modes"])
+    log.info(
+        "3 unit loads and %d modes (first %.1f Hz) solved at %.1f s",
+        unit.frequencies_Hz.size,
+        unit.frequencies_Hz[0],
+        time.perf_counter() - started,
+    )
+    superposition.save(solved_npz, model, unit, model.robust_elements(settings["robust"]["end_margin_mm"]))
+    summaries = []
+    for index, (case, grf_csv) in enumerate(zip(cases, grf_csvs, strict=True)):
+        files = {key: case_outputs[key][index] for key in CASE_OUTPUTS}
+        summaries.append(_run_case(model, unit, site, axes, settings, load_protocol, case, grf_csv, files))
+        log.info("case %s done at %.1f s", case["name"], time.perf_counter() - started)
+    return summaries
+
+
+def case_response(
+    model: fe_model.FEModel, unit: superposition.UnitResponses, history: loads.LoadHistory, settings: dict
+) -> tuple[np.ndarray, dynamics.Response]:
+    """Static unit response and transient response of ``model``'s load direction from the solved ``unit``.
+
+    ``method: modal`` superposes the unit responses and modes; ``direct`` runs Newmark on all DOFs for the
+    case (the reference the modal method is verified against).
+    """
+    rayleigh = settings["rayleigh"]
+    alpha, beta = rayleigh["alpha_per_s"], rayleigh["beta_s"]
+    if settings["method"] == "modal":
+        response = superposition.modal_response(unit, model.direction, history.t_s, history.force_N, alpha, beta)
+    else:
+        response = dynamics.transient_direct(model, history.t_s, history.force_N, alpha, beta)
+    return unit.static(model.direction), response
+
+
+def _run_case(model, unit, site, axes, settings, load_protocol, case, grf_csv, files) -> dict:
+    phi_arm_deg = float(case["phi_arm_deg"])
+    model = model.redirected(boundary.load_direction(axes, phi_arm_deg, settings["load_plane"]))
+    history_in = loads.load_history(*loads.read_grf(grf_csv), settings["dt_s"], settings["end_fraction_of_peak"])
+    u_unit, response = case_response(model, unit, history_in, settings)
     summary, history, strains = evaluate(model, u_unit, response, history_in, settings)
-    log.info(
-        "stresses and strains of %d elements x %d steps evaluated at %.1f s",
-        model.E_MPa.size,
-        history_in.t_s.size,
-        time.perf_counter() - started,
-    )
     if not summary["validity"]["linear"]:
         log.warning(
             "%s, phi %g: beyond the small-displacement linear-elastic range (%s); a fracture verdict is an "
@@ -309,17 +333,35 @@ def run_case(
         )
     summary.update(
         load_protocol=load_protocol,
-        grf_scenario=scenario,
+        grf_scenario=case["scenario"],
         load_site={k: (v if not isinstance(v, float) or np.isfinite(v) else None) for k, v in site.items()},
-        phi_arm_deg=float(phi_arm_deg),
-        natural_frequencies_Hz=[float(f) for f in frequencies_Hz],
+        phi_arm_deg=phi_arm_deg,
+        natural_frequencies_Hz=[float(f) for f in unit.frequencies_Hz],
         method=settings["method"],
         element_order=settings["element_order"],
     )
+    write_case_files(model, u_unit, response, summary, strains, history_in, settings, files)
+    write_csv(files["history"], history)
+    write_json(files["summary"], summary)
+    return summary
+
+
+def write_case_files(
+    model: fe_model.FEModel,
+    u_unit_mm: np.ndarray,
+    response: dynamics.Response,
+    summary: dict,
+    strains,
+    load: loads.LoadHistory,
+    settings: dict,
+    files: dict,
+) -> None:
+    """The ParaView files and the deck of an evaluated case (``static``, ``peaks``, ``series``, ``frames``,
+    ``inp`` of ``files``): static and peak fields, one VTU frame every ``export_every_n_steps``."""
     points, tets = model.basis.mesh.p.T, model.basis.mesh.t.T
-    static_u = summary["peak_grf_N"] * u_unit
+    static_u = summary["peak_grf_N"] * u_unit_mm
     export.write_vtu(
-        static_vtu,
+        files["static"],
         points,
         tets,
         _vertex_fields(model, static_u),
@@ -331,7 +373,7 @@ def run_case(
     )
     at_vm, at_eq = element_fields(strains[:, vm_step], model), element_fields(strains[:, eq_step], model)
     export.write_vtu(
-        peaks_vtu,
+        files["peaks"],
         points,
         tets,
         _vertex_fields(model, response.displacement_mm(vm_step)),
@@ -345,7 +387,7 @@ def run_case(
         },
     )
     frames = []
-    frames_path = Path(frames_dir)
+    frames_path = Path(files["frames"])
     for k in range(0, response.t_s.size, settings["export_every_n_steps"]):
         name = f"step_{k:05d}.vtu"
         export.write_vtu(
@@ -356,17 +398,13 @@ def run_case(
             element_fields(strains[:, k], model),
         )
         frames.append((float(response.t_s[k]), f"{frames_path.name}/{name}"))
-    export.write_pvd(series_pvd, frames)
+    export.write_pvd(files["series"], frames)
     rayleigh = settings["rayleigh"]
     export.write_fe_model_inp(
-        model_inp,
+        files["inp"],
         model,
-        history_in,
+        load,
         rayleigh_alpha_per_s=rayleigh["alpha_per_s"],
         rayleigh_beta_s=rayleigh["beta_s"],
         output_every=settings["export_every_n_steps"],
     )
-    write_csv(history_csv, history)
-    write_json(summary_json, summary)
-    log.info("case %s phi %g done in %.1f s", load_protocol, phi_arm_deg, time.perf_counter() - started)
-    return summary

@@ -6,6 +6,20 @@ from pipeline.config import ConfigError
 from pipeline.fall.scenarios import grid_scenario_name
 
 
+def case_labels(fe: dict) -> list[str]:
+    """The part of each case name after its load protocol, the same for every protocol: ``phi<φ>``
+    (``protocol: paper``) or the fall scenario ``v<v0>_phi<φ>`` (``per_scenario``), in ``phi_arm_deg`` order.
+
+    Examples
+    --------
+    >>> case_labels({"protocol": "paper", "phi_arm_deg": [0, 15]})
+    ['phi0', 'phi15']
+    """
+    if fe["protocol"] == "paper":
+        return [f"phi{phi:g}" for phi in fe["phi_arm_deg"]]
+    return [grid_scenario_name(fe["scenario_v0_m_s"], phi) for phi in fe["phi_arm_deg"]]
+
+
 def fe_case_scenarios(fe: dict) -> dict[str, tuple[str, float, str]]:
     """Case name → (fall scenario whose GRF loads it, φ_arm in degrees, load protocol).
 
@@ -16,7 +30,7 @@ def fe_case_scenarios(fe: dict) -> dict[str, tuple[str, float, str]]:
         ``paper_scenario`` (as §6.2 applies the Fig 6 history); with ``per_scenario`` each angle takes
         the GRF of its own fall scenario ``v{scenario_v0_m_s}_phi{φ}``. Each of ``load_protocols``
         (where the bone is held and loaded, :mod:`pipeline.fe.protocols`) gets every angle; the case
-        is named ``<load protocol>_phi<φ>`` (``paper``) or ``<load protocol>_<scenario>``.
+        is named ``<load protocol>_<label>`` (:func:`case_labels`).
 
     Examples
     --------
@@ -29,13 +43,41 @@ def fe_case_scenarios(fe: dict) -> dict[str, tuple[str, float, str]]:
     """
     cases = {}
     for load_protocol in fe["load_protocols"]:
-        for phi in fe["phi_arm_deg"]:
-            if fe["protocol"] == "paper":
-                cases[f"{load_protocol}_phi{phi:g}"] = (fe["paper_scenario"], phi, load_protocol)
-            else:
-                scenario = grid_scenario_name(fe["scenario_v0_m_s"], phi)
-                cases[f"{load_protocol}_{scenario}"] = (scenario, phi, load_protocol)
+        for phi, label in zip(fe["phi_arm_deg"], case_labels(fe), strict=True):
+            scenario = fe["paper_scenario"] if fe["protocol"] == "paper" else label
+            cases[f"{load_protocol}_{label}"] = (scenario, phi, load_protocol)
     return cases
+
+
+def protocol_cases(cases: dict[str, tuple[str, float, str]], load_protocol: str) -> list[dict]:
+    """The cases of one load protocol as :func:`pipeline.fe.case.run_protocol` takes them, in config order.
+
+    Examples
+    --------
+    >>> protocol_cases({"a_phi0": ("v1_phi0", 0, "a"), "b_phi5": ("v1_phi0", 5, "b")}, "b")
+    [{'name': 'b_phi5', 'scenario': 'v1_phi0', 'phi_arm_deg': 5}]
+    """
+    return [
+        {"name": name, "scenario": scenario, "phi_arm_deg": phi}
+        for name, (scenario, phi, protocol) in cases.items()
+        if protocol == load_protocol
+    ]
+
+
+def grid_scenarios(fall: dict) -> list[dict]:
+    """Every v0 × φ_arm scenario of the fall grid (the fracture-risk map's load cases), v0-major.
+
+    Examples
+    --------
+    >>> grid_scenarios({"grid": {"v0_m_s": [1.0, 2.5], "phi_arm_deg": [0]}})[1]
+    {'name': 'v2.5_phi0', 'v0_m_s': 2.5, 'phi_arm_deg': 0}
+    """
+    grid = fall["grid"]
+    return [
+        {"name": grid_scenario_name(v0, phi), "v0_m_s": v0, "phi_arm_deg": phi}
+        for v0 in grid["v0_m_s"]
+        for phi in grid["phi_arm_deg"]
+    ]
 
 
 def cases_of(cases: dict[str, tuple[str, float, str]], load_protocol: str) -> list[str]:
