@@ -10,6 +10,7 @@ import pytest
 from pipeline.config import validate_config
 from pipeline.fe import boundary, case, dynamics, loads, superposition
 from pipeline.fe.risk_map import case_peaks, peak_over_time
+from pipeline.fe.table3 import table_row
 
 FE_SCHEMA = Path(__file__).resolve().parents[1] / "config/schemas/fe.schema.yaml"
 AXES = {"long_axis": [0.0, 0.0, 1.0], "second_axis": [1.0, 0.0, 0.0], "third_axis": [0.0, 1.0, 0.0]}
@@ -59,6 +60,17 @@ def test_superposed_case_equals_a_per_case_solve(tube, solved, phi, duration_s):
     for key in ("strain_factor_of_risk", "failure_load_N", "max_displacement_mm"):
         assert summary[key] == pytest.approx(reference[key], rel=1e-9)
     np.testing.assert_allclose(history_table.to_numpy(), reference_table.to_numpy(), rtol=1e-9, atol=1e-12)
+    labels = {"phi_arm_deg": phi, "load_protocol": "distal_articular", "grf_scenario": "v1.5_phi15"}
+    row, reference_row = (
+        table_row({**s, **labels, "natural_frequencies_Hz": solved[0].frequencies_Hz}, 2400.0)
+        for s in (summary, reference)
+    )
+    assert row.keys() == reference_row.keys()
+    for key, value in row.items():
+        if isinstance(value, float):
+            assert value == pytest.approx(reference_row[key], rel=1e-9, abs=1e-12), key
+        else:
+            assert value == reference_row[key], key
 
 
 @pytest.mark.parametrize("statistic", [{}, {"statistic": "percentile", "percentile": 99.0}])
