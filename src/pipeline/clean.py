@@ -51,6 +51,7 @@ def stale_outputs(
     phantom_datasets: list[str],
     fe_cases: list[str],
     fe_protocols: list[str] = (),
+    subjects: list[str] = (),
 ) -> list[Path]:
     """Files and folders under ``root`` written for scenarios, FE cases or datasets no longer configured.
 
@@ -62,6 +63,9 @@ def stale_outputs(
         What the current configuration asks for (``FALL_SCENARIOS``, ``DATASETS``, ``PHANTOM_DATASETS``, the
         case names of ``FE_CASES`` and ``FE_LOAD_PROTOCOLS`` in ``workflow/rules/common.smk``). Logs and
         benchmarks of the one-job-per-case FE rule of earlier versions (``fe_case_*``) are always stale.
+    subjects : list of str
+        The people of the top-level ``subjects`` list (``PERSONS``): ``results/subjects/<name>/`` of anyone else,
+        with their log and benchmark, and the scenario folders of a configured person no longer in the grid.
 
     Returns
     -------
@@ -78,6 +82,11 @@ def stale_outputs(
     >>> [p.relative_to(root).as_posix() for p in stale_outputs(
     ...     root, fall_scenarios=["v1_phi0"], datasets=[], phantom_datasets=[], fe_cases=[])]
     ['results/fall/v2_phi0']
+    >>> (root / "results/subjects/ann/v2_phi0").mkdir(parents=True)
+    >>> (root / "results/subjects/ann/v2_phi0/grf.csv").touch()
+    >>> [p.relative_to(root).as_posix() for p in stale_outputs(
+    ...     root, fall_scenarios=["v1_phi0", "v2_phi0"], datasets=[], phantom_datasets=[], fe_cases=[], subjects=[])]
+    ['results/subjects/ann']
     """
     root = Path(root)
     results, logs, benchmarks = root / "results", root / "logs", root / "results" / "benchmarks"
@@ -95,6 +104,13 @@ def stale_outputs(
         for folder, suffix in ((logs / dataset, ".log"), (benchmarks / dataset, ".tsv")):
             stale += _matching(folder, "fe_case_", suffix, set())
             stale += _matching(folder, "fe_protocol_", suffix, protocols)
+    people = set(subjects)
+    for folder in _subdirs(results / "subjects"):
+        if folder.name in people:
+            stale += [p for p in _subdirs(folder, SCENARIO_FILES) if p.name not in scenarios]
+        else:
+            stale.append(folder)
+    stale += _matching(logs / "subjects", "", ".log", people) + _matching(benchmarks / "subjects", "", ".tsv", people)
     stale += [p for p in _subdirs(root / "resources" / "phantom") if p.name not in set(phantom_datasets)]
     return sorted(set(stale))
 

@@ -209,6 +209,7 @@ def current_outputs():
         "phantom_datasets": PHANTOM_DATASETS,
         "fe_cases": list(FE_CASES),
         "fe_protocols": FE_LOAD_PROTOCOLS,
+        "subjects": PERSONS,
     }
 
 
