@@ -38,7 +38,7 @@ from workflow_utils import REPO, deep_update, make_workdir, run_snakemake
 
 from pipeline.clean import CASE_FILES, SCENARIO_FILES, stale_outputs
 from pipeline.config import load_schema, validate_config
-from pipeline.fall.scenarios import scenario_names
+from pipeline.fall.scenarios import person_names, scenario_names
 from pipeline.fe.cases import fe_case_scenarios
 
 pytestmark = pytest.mark.e2e
@@ -508,17 +508,20 @@ def test_mesh_stage_accepts_a_null_element_target(mesh_run, tmp_path):
 
 def test_clean_stale_removes_what_the_config_no_longer_asks_for(tmp_path):
     work = make_workdir(tmp_path)
-    case = next(
-        iter(fe_case_scenarios(validate_config(yaml.safe_load((work / "config/config.yaml").read_text()))["fe"]))
+    case, (_, _, protocol) = next(
+        iter(
+            fe_case_scenarios(validate_config(yaml.safe_load((work / "config/config.yaml").read_text()))["fe"]).items()
+        )
     )
     current = [
         "results/fall/v1.5_phi15/grf.csv",
         "results/fall/figures/fig6_grf_history.png",
         f"results/phantom/fe/{case}/summary.json",
         "results/phantom/fe/figures/fig12_von_mises.png",
-        f"results/benchmarks/phantom/fe_case_{case}.tsv",
+        f"results/phantom/fe/solved/{protocol}.npz",
+        f"results/benchmarks/phantom/fe_protocol_{protocol}.tsv",
         "results/benchmarks/fall/simulate.tsv",
-        f"logs/phantom/fe_case_{case}.log",
+        f"logs/phantom/fe_protocol_{protocol}.log",
         "logs/phantom/mesh_volume.log",
         "resources/phantom/phantom/dicom/CT0001.dcm",
         "results/provenance.json",
@@ -528,8 +531,11 @@ def test_clean_stale_removes_what_the_config_no_longer_asks_for(tmp_path):
     stale = [
         "results/fall/v9_phi9/grf.csv",  # scenario no longer in the grid
         "results/phantom/fe/old_phi45/summary.json",  # FE case no longer configured
+        "results/phantom/fe/solved/old_protocol.npz",  # load protocol no longer listed
+        "logs/phantom/fe_protocol_old_protocol.log",
+        f"logs/phantom/fe_case_{case}.log",  # the one-job-per-case rule of earlier versions
         "results/benchmarks/phantom/fe_case_old_phi45.tsv",
-        "logs/phantom/fe_case_old_phi45.log",
+        "results/subjects/someone/summary.csv",  # person no longer in `subjects`
         "results/forearm_02/mesh/radius.vtu",  # dataset no longer configured
         "results/benchmarks/forearm_02/mesh_volume.tsv",
         "logs/forearm_02/mesh_volume.log",
@@ -547,7 +553,7 @@ def test_clean_stale_removes_what_the_config_no_longer_asks_for(tmp_path):
     assert "results/fall/v9_phi9" in (work / "logs/clean_stale.log").read_text()
     # the files that mark a folder as an FE case's or a scenario's are ones the rules really write there
     fe_rules, common = (REPO / "workflow/rules" / name for name in ("fe.smk", "common.smk"))
-    assert set(re.findall(r'"results/\{dataset\}/fe/\{case\}/([^"/]+)"', fe_rules.read_text())) & set(CASE_FILES)
+    assert set(re.findall(r'fe_case_paths\("([^"/]+)"\)', fe_rules.read_text())) & set(CASE_FILES)
     assert set(re.findall(r'"results/fall/\{scenario\}/([^"/]+)"', common.read_text())) & set(SCENARIO_FILES)
     cfg = validate_config(yaml.safe_load((work / "config/config.yaml").read_text()))
     now = {
@@ -555,6 +561,8 @@ def test_clean_stale_removes_what_the_config_no_longer_asks_for(tmp_path):
         "datasets": sorted(cfg["datasets"]),
         "phantom_datasets": [name for name, entry in cfg["datasets"].items() if "phantom" in entry],
         "fe_cases": list(fe_case_scenarios(cfg["fe"])),
+        "fe_protocols": cfg["fe"]["load_protocols"],
+        "subjects": person_names(cfg["subjects"]),
     }
     assert stale_outputs(work, **now) == []  # nothing left: the note stays away
 

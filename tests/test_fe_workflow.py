@@ -16,7 +16,7 @@ from pipeline.fe import geometry
 
 pytestmark = pytest.mark.e2e
 TABLE = "results/phantom/tables/table3.csv"
-ONLY_FE = ("--allowed-rules", "fe_case", "fe_sensitivity", "fe_table3")
+ONLY_FE = ("--allowed-rules", "fe_protocol", "fe_sensitivity", "fe_table3")
 
 
 @pytest.fixture(scope="module")
@@ -49,7 +49,8 @@ def workdir(tmp_path_factory):
     return work
 
 
-CASES = [f"{protocol}_phi{phi}" for protocol in ("radial_neck", "physiological", "distal_articular") for phi in (0, 30)]
+PROTOCOLS = ("radial_neck", "physiological", "distal_articular")
+CASES = [f"{protocol}_phi{phi}" for protocol in PROTOCOLS for phi in (0, 30)]
 
 
 def test_rules_write_table3_per_protocol_figures_and_paraview_cases(workdir):
@@ -70,7 +71,8 @@ def test_rules_write_table3_per_protocol_figures_and_paraview_cases(workdir):
         assert (workdir / "results/phantom/fe/figures" / name).stat().st_size > 10_000
     for case in CASES:
         assert (workdir / f"results/phantom/fe/{case}/series.pvd").exists()
-        assert (workdir / f"logs/phantom/fe_case_{case}.log").exists()
+    for protocol in PROTOCOLS:  # one job per protocol solved every case of it
+        assert (workdir / f"logs/phantom/fe_protocol_{protocol}.log").exists()
     md = (workdir / "results/phantom/tables/table3.md").read_text()
     assert "## Side by side" in md and "## Sensitivity of the radial-neck protocol" in md
     sensitivity = pd.read_csv(workdir / "results/phantom/tables/radial_neck_sensitivity.csv")
@@ -93,7 +95,7 @@ def test_changing_the_fe_config_reruns_exactly_the_fe_cases(workdir):
     config["fe"]["load_length_mm"] = 6.0
     config_path.write_text(yaml.safe_dump(config, sort_keys=False))
     dry = run_snakemake(workdir, TABLE, *ONLY_FE, "-n").stdout
-    assert "fe_case" in dry and "fe_table3" in dry
+    assert "fe_protocol" in dry and "fe_table3" in dry
 
 
 def test_bad_fe_config_is_one_line_naming_the_key(workdir):
@@ -101,7 +103,7 @@ def test_bad_fe_config_is_one_line_naming_the_key(workdir):
     config = yaml.safe_load(config_path.read_text())
     config["fe"]["dt_s"] = 0.05
     config_path.write_text(yaml.safe_dump(config, sort_keys=False))
-    # --keep-going: every case job runs (and fails) however the scheduler orders them
+    # --keep-going: every protocol's job runs (and fails) however the scheduler orders them
     proc = run_snakemake(workdir, TABLE, *ONLY_FE, "--keep-going", check=False)
     assert proc.returncode != 0
     assert "config key fe.dt_s: 0.05 s gives 2 steps" in proc.stdout + proc.stderr

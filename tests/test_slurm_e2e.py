@@ -124,7 +124,9 @@ def test_every_job_was_a_slurm_job_that_completed(runs):
     run_id, jobs = _submitted(runs["log"])
     # every job Snakemake scheduled, by rule; "localrule" jobs (rule all) run in the Snakemake process itself
     scheduled = [job["rule"] for job in _scheduled(runs["log"]).values()]
-    assert {"ct_phantom", "mesh_materials", "fe_case", "fe_table3"} <= set(scheduled), runs["log"][-3000:]
+    assert {"ct_phantom", "mesh_materials", "fe_protocol", "fe_risk_map", "fe_table3"} <= set(scheduled), runs["log"][
+        -3000:
+    ]
     assert len(jobs) == len(scheduled)
     # squeue (MinJobAge keeps finished jobs): state, node and the plugin's comment "rule_<name>[_wildcards_...]"
     rows = _slurm("squeue", "--states=all", "--noheader", "--name", run_id, "--format=%i|%T|%N|%k").split()

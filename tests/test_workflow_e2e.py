@@ -64,7 +64,7 @@ def interrupted_run(tmp_path_factory):
     deadline = time.monotonic() + 600
     fe_logs = work / "logs" / "phantom"
     while time.monotonic() < deadline and proc.poll() is None:
-        if any(fe_logs.glob("fe_case_*.log")):
+        if any(fe_logs.glob("fe_protocol_*.log")):
             time.sleep(1.0)
             break
         time.sleep(0.2)
