@@ -6,11 +6,13 @@ import logging
 import numpy as np
 import pytest
 from mesh_helpers import segment
+from scipy import ndimage as ndi
 
 from pipeline.ct.volume_io import mm_to_voxel, write_volume
 from pipeline.mesh.segmentation import (
     SegmentationError,
     dice,
+    place_axial_ends,
     roi_box_mask,
     run_segmentation,
     with_dataset_overrides,
@@ -133,3 +135,51 @@ def test_stage_writes_mask_and_report_and_nothing_on_error(tmp_path, phantom, me
     assert on_disk["dice"] >= 0.95 and abs(on_disk["volume_error"]) <= 0.03
     voxel_mm3 = abs(np.linalg.det(phantom.affine[:3, :3]))
     assert on_disk["volume_mm3"] == pytest.approx(on_disk["voxels"] * voxel_mm3)
+
+
+def _bone_end_phantom(end_mm, slice_mm, neighbour):
+    """A cylinder (8 mm radius) along k with a 0.5 mm end plate at ``end_mm``, blurred before slice sampling.
+
+    Trabecular 200 HU, plate 1300 HU, soft tissue 50 HU, a 1600 HU shaft cortex up to 10 mm from the end,
+    1 mm FWHM blur on a grid 10 times finer than the slices (so the slices sample a blurred object, as a
+    scanner does). ``neighbour``: a 0.5 mm cartilage joint (100 HU), then another bone's 1 mm cortex.
+    Returns HU, the truth (voxel centres inside the bone), the neighbour's voxels and the affine.
+    """
+    fine = slice_mm / 10
+    z = np.arange(0.0, 48.0, fine) + fine / 2
+    profile = np.select([z < end_mm - 0.5, z < end_mm], [200.0, 1300.0], 50.0)
+    if neighbour:
+        profile = np.select([z < end_mm, z < end_mm + 0.5, z < end_mm + 1.5], [profile, 100.0, 1300.0], 250.0)
+    i, j = np.meshgrid(np.arange(24), np.arange(24), indexing="ij")
+    r = np.hypot(i - 11.5, j - 11.5)
+    dense = np.where((r <= 8)[..., None], profile, 50.0)
+    dense[((r > 6) & (r <= 8))[..., None] & (z < end_mm - 10)] = 1600.0
+    dense = ndi.gaussian_filter1d(dense, 1.0 / 2.355 / fine, axis=2)
+    nk = int(48 / slice_mm)
+    hu = dense[:, :, : nk * 10].reshape(24, 24, nk, 10).mean(axis=3).astype(np.float32)
+    centre = (np.arange(nk) + 0.5) * slice_mm
+    truth = (r <= 8)[..., None] & (centre < end_mm) & (centre > 5.0)
+    others = (r <= 8)[..., None] & (centre > end_mm + 0.5) if neighbour else None
+    return hu, truth, others, np.diag([1.0, 1.0, slice_mm, 1.0])
+
+
+@pytest.mark.parametrize("slice_mm", [1.5, 1.0, 0.625])
+@pytest.mark.parametrize("neighbour", [False, True], ids=["soft-tissue", "joint"])
+def test_end_is_placed_at_the_plate_with_sub_slice_resolution(slice_mm, neighbour):
+    """A mask two slices too long (the plate's partial volume, cartilage, a neighbour's plate) is cut back at the end.
+
+    Wherever the end lies within its slice, the kept slices are those whose centre is inside the bone;
+    across a 0.5 mm joint at 1.5 mm slices one slice of the joint may stay (it is a third bone, a third
+    the neighbour's cortex).
+    """
+    errors = []
+    for fraction in (0.1, 0.3, 0.7, 0.9):
+        hu, truth, others, affine = _bone_end_phantom((40 // slice_mm + fraction) * slice_mm, slice_mm, neighbour)
+        last = np.flatnonzero(truth.any(axis=(0, 1)))[-1]
+        too_long = truth.copy()
+        too_long[:, :, last + 1 : last + 3] = truth[:, :, last, None]
+        placed = place_axial_ends(too_long, hu, affine, others, soft_hu=50.0)
+        near_end = np.s_[:, :, last - 8 : last + 1]  # (the mask's other end is a cut through the shaft)
+        assert np.array_equal(placed[near_end], truth[near_end])  # nothing inside the end is lost
+        errors.append(int(np.flatnonzero(placed.any(axis=(0, 1)))[-1] - last))
+    assert errors == [0, 0, 0, 0] if not (neighbour and slice_mm == 1.5) else max(errors) <= 1

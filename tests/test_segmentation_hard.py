@@ -1,10 +1,13 @@
 """Whole-bone segmentation on the hard phantom variants (issue 9): ends kept, bones separated, right bone chosen.
 
 Ground truth is each phantom's label volume (voxels more than half inside the bone). Targets of the
-issue on every variant: Dice ≥ 0.95, volume within 3 %, bone length within 2 mm. The length target is
-met on the default and oblique phantoms only (measured in docs/mesh.md): at 1–1.5 mm slices the
-sub-voxel end plate and the joint space beyond it put one to three extra slices at an end; those
-variants are held to the measured bound here and the 2 mm target is a strict xfail.
+issue on every variant: Dice ≥ 0.95, volume within 3 %, bone length within 2 mm (both ends present);
+the length is the extent of the voxel centres along the truth's principal axis, for the mask and the
+truth alike. Four forearm variants miss the 2 mm target by one slice at each end for a reason of the
+phantom, not of the method: their radius (240 mm = 160 slices of 1.5 mm) ends exactly on a slice
+centre at both ends, so the last slice is half bone, a tie that the truth's "more than half" rule
+resolves as background (docs/mesh.md). They are held to one slice at each end here, the 2 mm target is
+a strict xfail for them, and the same variants with the ends off the slice centres meet it.
 """
 
 from __future__ import annotations
@@ -17,7 +20,15 @@ import numpy as np
 import pytest
 
 from pipeline.ct.phantom import forearm_phantom
-from pipeline.mesh.segmentation import SegmentationError, dice, mask_length_mm, principal_axis, segment_bone
+from pipeline.mesh.segmentation import (
+    DEFAULT_SETTINGS,
+    SegmentationError,
+    _select_label,
+    dice,
+    mask_length_mm,
+    principal_axis,
+    segment_bone,
+)
 from pipeline.mesh.segmentation_qc import end_checks
 
 # Test-size versions: the forearm variants at full size (1–3 s each); the lower leg shortened to 240 mm.
@@ -31,15 +42,10 @@ VARIANTS = {
     "oblique": {},
     "lower_leg": {"length_mm": 240.0, "fov_mm": 120.0},
 }
-# |length error| bound per variant, mm (measured + one slice of margin where the 2 mm target is not met)
-LENGTH_BOUND_MM = {name: 2.0 for name in VARIANTS} | {
-    "thin_ends": 6.0,
-    "narrow_joints": 7.5,
-    "blurred_noisy": 6.0,
-    "partial_volume": 6.0,
-    "big_ulna": 6.0,
-    "lower_leg": 6.0,
-}
+# Both ends on a slice centre with an end plate of at most 0.8 mm: the last slice at each end is a tie.
+ENDS_ON_SLICE_CENTRES = ("thin_ends", "narrow_joints", "blurred_noisy", "big_ulna")
+# |length error| bound per variant, mm: the 2 mm target, or one 1.5 mm slice at each end for the ties
+LENGTH_BOUND_MM = {name: 3.0 if name in ENDS_ON_SLICE_CENTRES else 2.0 for name in VARIANTS}
 
 
 @cache
@@ -78,10 +84,25 @@ def test_whole_bone_matches_the_ground_truth_on_every_variant(name):
     assert not any(end["cut_plane"] for end in end_checks(seg.mask, p.hu, p.affine, seg.labels)["ends"])
 
 
-@pytest.mark.parametrize("name", [n for n, bound in LENGTH_BOUND_MM.items() if bound > 2.0])
-@pytest.mark.xfail(strict=True, reason="2 mm length target not met: one to three extra slices at a thin end plate")
+@pytest.mark.parametrize("name", ENDS_ON_SLICE_CENTRES)
+@pytest.mark.xfail(
+    strict=True,
+    reason="both ends on slice centres: the last 1.5 mm slice is half bone (1/3 of a 0.5 mm plate as rendered, "
+    "excluded by the truth) and reads like the 2/3- and full-bone slices of a 0.1 mm thinner plate; "
+    "+2.9 mm = that tie slice at each end",
+)
 def test_length_within_2_mm(name):
     assert abs(length_error_mm(segmented(name).mask, variant(name))) <= 2.0
+
+
+@pytest.mark.parametrize("name", ["thin_ends", "narrow_joints"])
+def test_length_within_2_mm_when_the_ends_are_off_the_slice_centres(name):
+    """1.25 mm slices put both ends of the 240 mm radius at 0.8 of a slice: no tie, and the targets hold."""
+    p = forearm_phantom(0, variant=name, slice_mm=1.25)
+    mask, truth = segment_bone(p.hu, p.affine).mask, p.labels == 1
+    assert dice(mask, truth) >= 0.95
+    assert abs(mask.sum() / truth.sum() - 1) <= 0.03
+    assert abs(length_error_mm(mask, p)) <= 2.0
 
 
 def test_old_threshold_method_cuts_the_thin_ends_and_the_check_flags_it():
@@ -111,9 +132,11 @@ def test_auto_that_cannot_decide_lists_the_candidates_centroids():
     centroids = [list(map(float, c)) for c in re.findall(r"\[(-?[\d.]+), (-?[\d.]+), (-?[\d.]+)\]", str(err.value))]
     true_centroid = np.argwhere(p.labels == 1).mean(axis=0) @ p.affine[:3, :3].T + p.affine[:3, 3]
     assert min(np.linalg.norm(np.array(c) - true_centroid) for c in centroids) < 3.0
-    # pasting that centroid into seed_mm selects the tibia
-    seg = segment_bone(p.hu, p.affine, seed_mm=min(centroids, key=lambda c: np.linalg.norm(c - true_centroid)))
-    assert dice(seg.mask, p.labels == 1) >= 0.95
+    # pasting that centroid into seed_mm selects the tibia (the bones found do not depend on the seed)
+    tibia = segmented("lower_leg")
+    pasted = min(centroids, key=lambda c: np.linalg.norm(c - true_centroid))
+    assert _select_label(tibia.labels, p.affine, {**DEFAULT_SETTINGS, "seed_mm": pasted})[0] == tibia.target
+    assert dice(tibia.mask, p.labels == 1) >= 0.95
 
 
 def test_seed_in_soft_tissue_names_the_key_and_the_hu_there():
@@ -136,7 +159,7 @@ def test_seed_in_the_marrow_canal_or_a_trabecular_end_is_inside_the_bone():
 def test_threshold_neighbour_jump_is_the_carpal_merge_signature(tmp_path, caplog):
     """Issue 15: the threshold method at 250 HU merges the carpals into the radius (249 mm instead of 241)."""
     from pipeline.ct.volume_io import write_volume
-    from pipeline.mesh.segmentation import DEFAULT_SETTINGS, run_segmentation
+    from pipeline.mesh.segmentation import run_segmentation
 
     p = variant("default")
     write_volume(tmp_path / "ct.nrrd", p.hu, p.affine)

@@ -21,12 +21,19 @@ trabecular bone at 100–400 HU (``shared/notes/real-ct-facts.md``). A fixed
 4. **Separating touching bones** — markers are the cortical cores (filled bone
    ≥ ``separation_hu`` eroded by ``separation_mm``) joined with each bone's
    interior (below ``interior_hu``, deeper than ``interior_depth_mm``, not in a
-   joint gap); joint gaps are the voxels whose black top-hat over ``gap_mm``
-   exceeds ``gap_hu``. A marker-controlled watershed floods the top-hat, so
-   neighbouring bones meet in a visible joint space, or half-way across a fused one.
+   joint gap, not in a bright sheet: two end plates merged across a joint
+   thinner than the blur); joint gaps are the voxels whose black top-hat over
+   ``gap_mm`` exceeds ``gap_hu``. A compact marker-controlled watershed floods
+   the top-hat, so neighbouring bones meet in a visible joint space, or
+   half-way across a fused one, and no front runs far along a neighbour's cortex.
 5. **Thin-shell correction** — one outer layer whose HU is below an edge level
    raised towards the local maximum where the shell is thin (a sub-voxel
    cortex's half-maximum lies outside the bone) is peeled.
+6. **Ends along the slice axis** — for the selected bone, each end face is
+   placed at its end plate's mass centroid plus half the plate's thickness,
+   with sub-slice resolution (:func:`place_axial_ends`): a plate thinner than
+   a slice, or a cartilage wedge or neighbour's plate beyond it, no longer
+   adds a slice to the bone.
 
 All positions given by the user (seed, ROI) are in patient LPS mm and are
 mapped to voxels with the volume's affine; ``seed_ras_mm`` (what 3D Slicer's
@@ -397,6 +404,7 @@ def whole_bone_labels(
     separation_mm: float = 1.5,
     thin_shell_correction: float = 0.5,
     min_marker_mm3: float = 20.0,
+    compactness: float = 5.0,
 ) -> tuple[np.ndarray, dict]:
     """Every bone of a (cropped) HU volume as a solid label, trabecular ends and canal included.
 
@@ -425,6 +433,8 @@ def whole_bone_labels(
         the corrected edge level (see :func:`_edge_levels`).
     min_marker_mm3 : float
         Smaller markers are dropped (noise), mm³.
+    compactness : float
+        Priority added per voxel of distance from a marker in the flooding, HU (compact watershed).
 
     Returns
     -------
@@ -447,8 +457,12 @@ def whole_bone_labels(
     gap = (tophat >= gap_hu) & (hs < strict)
     solid &= ~gap
     depth = ndi.distance_transform_edt(np.pad(solid, 1), sampling=spacing)[1:-1, 1:-1, 1:-1]
-    interior = solid & (hs < interior_hu) & (tophat < gap_hu) & (depth > interior_depth_mm)
-    del depth
+    # Two end plates facing each other across a joint thinner than the blur merge into one bright sheet with no
+    # valley (no top-hat): a bone's interior is not such a sheet either (white top-hat over local_max_mm), so the
+    # markers of neighbouring bones do not join through it.
+    sheet = hs - ndi.grey_opening(hs, footprint=ball_footprint(local_max_mm, spacing))
+    interior = solid & (hs < interior_hu) & (tophat < gap_hu) & (sheet < gap_hu) & (depth > interior_depth_mm)
+    del depth, sheet
     cores = fill_solid(solid & (hs >= separation_hu))
     cores = ndi.distance_transform_edt(cores, sampling=spacing) > separation_mm
     markers, n = ndi.label(cores | interior)
@@ -456,13 +470,222 @@ def whole_bone_labels(
     too_small = sizes * voxel_volume_mm3(affine) < min_marker_mm3
     too_small[0] = False
     markers[too_small[markers]] = 0
-    labels = watershed(tophat, markers, mask=solid).astype(np.int32)
+    # Compact flooding: bright cortex has no top-hat, so without a cost for distance one bone's front runs along a
+    # neighbour's cortex (the carpals' facing cortices) before the neighbour's own front reaches it.
+    labels = watershed(tophat, markers, mask=solid, compactness=compactness).astype(np.int32)
     del tophat, markers
     if thin_shell_correction > 0:
         bone = labels > 0
         outer = bone & ~ndi.binary_erosion(np.pad(bone, 1), ndi.generate_binary_structure(3, 1))[1:-1, 1:-1, 1:-1]
         labels[outer & (hs < strict)] = 0
     return labels, {"soft_tissue_hu": soft, "markers": int(n - too_small.sum())}
+
+
+#: Placement of a bone's ends along the slice axis (:func:`place_axial_ends`): the in-plane radius over which an end
+#: face is taken as flat (mm), the depth window inside an end whose median is the trabecular reference level (past
+#: the plate's thickness and blur, and past a mask that overshoots by a few slices, mm), the voxels past the mask's
+#: end that may hold the plate's blurred mass, and the steepest face (axial rise per in-plane mm) placed this way.
+END_FACE_MM = 1.5
+END_REFERENCE_MM = (4.0, 10.0)
+END_BEYOND_VOXELS = 2
+END_MAX_SLOPE = 1.0
+
+
+def _face_height(mask: np.ndarray, window: tuple[int, int]) -> np.ndarray:
+    """Per column, the index along k where the mask starts, as a median over the face window (a spur is not the face).
+
+    Columns without the mask take the value of the nearest column with it, so that a rim column's face is as
+    steep as the bone's face there, not as steep as the drop to the columns beside the bone.
+    """
+    present = mask.any(axis=2)
+    first = np.argmax(mask, axis=2)
+    nearest = ndi.distance_transform_edt(~present, return_distances=False, return_indices=True)
+    return ndi.median_filter(first[tuple(nearest)], size=window, mode="nearest")
+
+
+def _past_a_valley(values: np.ndarray, rise_hu: float) -> np.ndarray:
+    """Profile positions (index 0 outermost) outward of a valley: a drop and then a rise of more than ``rise_hu``.
+
+    Walking outward from the bone's inside, a fall below the highest value so far followed by a rise above
+    the lowest value since is a joint space crossed into the neighbour: from there on the mass is the
+    neighbour's, not this bone's plate.
+    """
+    past = np.zeros(values.shape, bool)
+    highest = np.full(values.shape[:-1], -np.inf, np.float32)
+    lowest = np.full(values.shape[:-1], np.inf, np.float32)
+    dropped = np.zeros(values.shape[:-1], bool)
+    crossed = np.zeros(values.shape[:-1], bool)
+    for q in range(values.shape[-1] - 1, -1, -1):  # inward to outward
+        v = values[..., q]
+        crossed |= dropped & (v > lowest + rise_hu)
+        highest = np.maximum(highest, v)
+        dropped |= v < highest - rise_hu
+        lowest = np.where(dropped, np.minimum(lowest, v), lowest)
+        past[..., q] = crossed
+    return past
+
+
+def _end_limit(profile, own, others, reference, beyond, cortical_hu, soft_hu, iterations=3):
+    """Where an end lies, from the axial HU profiles of its columns (voxels outward from the face voxel).
+
+    The profile is modelled as a step from the trabecular level (inside) to the soft-tissue level (outside)
+    at the end, plus an end plate whose mass is its HU above that step: the end is the plate's centroid plus
+    half the thickness its mass has at the cortical level. Blur and partial volume move HU between voxels but
+    keep this mass and its centroid (a blurred step adds none), so the end is found to a fraction of a slice.
+    Starting from the plate's mass above the trabecular level alone, the step is placed at the current end
+    estimate and the estimate is repeated ``iterations`` times.
+
+    Parameters
+    ----------
+    profile : numpy.ndarray
+        ``(ni, nj, beyond + depth + 1)`` face-averaged HU from ``beyond`` voxels past the face (index 0) inwards.
+    own : numpy.ndarray of bool
+        Same shape: the voxel is inside the bone's mask and inside the volume.
+    others : numpy.ndarray of bool
+        Same shape: the voxel belongs to another bone (or lies outside the volume); its mass is not this plate's.
+    reference : slice
+        Profile positions of the trabecular reference window (the zone before it holds the plate).
+    beyond : int
+        Profile index of the face voxel.
+    cortical_hu, soft_hu : float
+        The bone's cortical level (the density that turns the plate's mass into a thickness) and the soft-tissue
+        level outside the bone, HU.
+    iterations : int
+        Refinements of the step position.
+
+    Returns
+    -------
+    end : numpy.ndarray
+        End position, voxels outward from the face voxel; NaN where no plate stands out of the noise.
+    """
+    trabecular = np.median(profile[..., reference], axis=2)
+    inner = own[..., beyond:].all(axis=2)
+    deviation = (profile[..., reference] - trabecular[..., None])[inner]
+    sigma = float(1.4826 * np.median(np.abs(deviation))) if deviation.size else 0.0
+    zone = slice(0, reference.start)
+    values, counted = profile[..., zone], ~others[..., zone]
+    counted &= ~_past_a_valley(values, 3.0 * max(sigma, 1.0))
+    outward = (beyond - np.arange(zone.stop)).astype(np.float32)
+    density = np.maximum(cortical_hu - trabecular, 1.0)
+    # first estimate: the plate's mass above the trabecular level (one noise level removed)
+    excess = np.clip(values - trabecular[..., None] - sigma, 0.0, None) * counted
+    for _ in range(iterations + 1):
+        mass = excess.sum(axis=2)
+        centroid = (excess * outward).sum(axis=2) / np.where(mass > 0, mass, 1.0)
+        end = centroid + 0.5 * mass / density
+        inside = np.clip(end[..., None] - (outward - 0.5), 0.0, 1.0)
+        step = soft_hu + (trabecular[..., None] - soft_hu) * inside
+        excess = (values - step) * counted
+    significant = mass >= 3.0 * max(sigma, 1.0) * np.sqrt(zone.stop)
+    return np.where(inner & significant, end, np.nan)
+
+
+def place_axial_ends(
+    mask: np.ndarray,
+    hu: np.ndarray,
+    affine: np.ndarray,
+    others: np.ndarray | None = None,
+    *,
+    smoothing_mm: float = 0.5,
+    face_mm: float = END_FACE_MM,
+    reference_mm: tuple[float, float] = END_REFERENCE_MM,
+    beyond: int = END_BEYOND_VOXELS,
+    max_slope: float = END_MAX_SLOPE,
+    soft_hu: float | None = None,
+) -> np.ndarray:
+    """A bone mask with its ends along the slice axis cut at the end plate's centroid plus half its thickness.
+
+    At 1–1.5 mm slices a 0.3–0.8 mm end plate fills part of one slice. Its
+    partial-volume peak is the brightest voxel there, so an edge at half of the
+    local maximum keeps that slice whatever its bone fraction, and a cartilage
+    wedge or a neighbour's facing plate beyond it joins the bone too. Along each
+    column the plate's mass (HU above a step from the trabecular level to soft
+    tissue at the end, summed along the axis) and its centroid are kept by blur
+    and partial volume: the end is placed at the centroid plus half the
+    thickness that mass has at the bone's cortical density (sub-slice; see
+    :func:`_end_limit`), and a voxel is kept when its centre lies inside. Mass
+    past a valley (a joint space crossed into the neighbour) or in another
+    bone does not count. Columns are averaged over ``face_mm`` in-plane (the
+    face is flat at that scale, the noise falls about fivefold), and only faces
+    within ``atan(max_slope)`` of the slices are placed; steeper ones are side
+    walls, placed by the in-plane edge.
+
+    Parameters
+    ----------
+    mask : numpy.ndarray of bool
+        The bone, ``[i, j, k]``.
+    hu : numpy.ndarray
+        CT volume, HU.
+    affine : numpy.ndarray
+        4×4 IJK→LPS (mm) affine (its voxel sizes are used).
+    others : numpy.ndarray of bool, optional
+        Voxels of the other bones.
+    smoothing_mm : float
+        Gaussian σ before the profiles are taken, mm.
+    face_mm : float
+        In-plane averaging radius of the profiles, mm.
+    reference_mm : tuple of float
+        Depth window inside the face whose median HU is the trabecular reference level, mm.
+    beyond : int
+        Voxels past the face that may hold the plate's blurred mass.
+    max_slope : float
+        Steepest face (axial rise per in-plane mm) that is placed.
+    soft_hu : float, optional
+        Soft-tissue level outside the bone, HU (default: measured 3–5 mm outside the bones in ``hu``).
+
+    Returns
+    -------
+    numpy.ndarray of bool
+        The mask with the voxels beyond each end removed (never added).
+    """
+    if not mask.any():
+        return mask
+    spacing = voxel_spacing_mm(affine)
+    reference = [int(np.ceil(d / spacing[2])) for d in reference_mm]  # voxels inside the face
+    box = list(bounding_box(mask, margin=0))
+    box[2] = slice(max(box[2].start - beyond - 1, 0), min(box[2].stop + beyond + 1, mask.shape[2]))
+    box = tuple(box)
+    own_all = mask[box]
+    other_all = others[box] if others is not None else np.zeros_like(own_all)
+    hs = ndi.gaussian_filter(hu[box].astype(np.float32), smoothing_mm / spacing)
+    cortical = float(np.percentile(hs[own_all], 99))
+    if soft_hu is None:
+        soft_hu = _soft_tissue_hu(ndi.gaussian_filter(hu.astype(np.float32), smoothing_mm / spacing), mask, spacing)
+    radius = np.maximum(np.round(face_mm / spacing[:2]).astype(int), 1)
+    window = (2 * radius[0] + 1, 2 * radius[1] + 1)
+    # average over the face's columns only (the bone's, not soft tissue beside it), without other bones' voxels
+    weight = own_all.any(axis=2)[..., None] & ~other_all
+    total = ndi.uniform_filter(np.where(weight, hs, 0.0).astype(np.float32), size=(*window, 1), mode="constant")
+    count = ndi.uniform_filter(weight.astype(np.float32), size=(*window, 1), mode="constant")
+    mean = np.where(count > 0, total / np.maximum(count, 1e-6), 0.0)
+    keep = own_all.copy()
+    nk = own_all.shape[2]
+    offsets = np.arange(-beyond, reference[1] + 1)
+    for flip in (False, True):
+        axis_view = (lambda a: a[:, :, ::-1]) if flip else (lambda a: a)
+        own, other, averaged = axis_view(own_all), axis_view(other_all), axis_view(mean)
+        face = _face_height(own, window)
+        rise_i, rise_j = np.gradient(face * spacing[2], spacing[0], spacing[1])
+        index = face[..., None] + offsets
+        inside_volume = (index >= 0) & (index < nk)
+        index = np.clip(index, 0, nk - 1)
+        end = _end_limit(
+            np.take_along_axis(averaged, index, axis=2),
+            np.take_along_axis(own, index, axis=2) & inside_volume,
+            np.take_along_axis(other, index, axis=2) | ~inside_volume,
+            slice(beyond + reference[0], None),
+            beyond,
+            cortical,
+            soft_hu,
+        )
+        placed = (np.hypot(rise_i, rise_j) <= max_slope) & np.isfinite(end)
+        # voxel k's centre lies beyond the end when (face - k) > end
+        limit = np.where(placed, face - np.nan_to_num(end), -1.0)
+        beyond_end = np.arange(nk)[None, None, :] < limit[..., None] - 1e-6
+        keep &= ~axis_view(beyond_end & own)
+    out = mask.copy()
+    out[box] = keep
+    return out
 
 
 def mask_points_mm(mask: np.ndarray, affine: np.ndarray) -> np.ndarray:
@@ -731,7 +954,7 @@ def segment_bone(hu: np.ndarray, affine: np.ndarray, settings: dict | None = Non
     target, selection = _select_label(labels, affine, s)
     selection.update(info)
     mask = np.zeros(hu.shape, bool)
-    mask[box] = clean_topology(labels[box] == target, s["closing_iterations"], s["opening_iterations"])
+    mask[box] = target_mask(hu[box], affine, labels[box], target, s, info.get("soft_tissue_hu"))
     if not mask.any():
         raise SegmentationError(
             "config key segmentation.opening_iterations: the opening removed the whole bone; lower it"
@@ -740,6 +963,23 @@ def segment_bone(hu: np.ndarray, affine: np.ndarray, settings: dict | None = Non
     if touches:
         log.warning("the segmented bone touches the edge of the CT volume: the model is cut there")
     return Segmentation(mask=mask, n_bones=n, touches_edge=touches, labels=labels, target=target, selection=selection)
+
+
+def target_mask(
+    hu: np.ndarray, affine: np.ndarray, labels: np.ndarray, target: int, s: dict, soft_hu: float | None = None
+) -> np.ndarray:
+    """The selected bone's final mask: topology clean-up, then (``whole_bone``) its ends placed along the slice axis.
+
+    ``s`` is a full settings dict, ``soft_hu`` the soft-tissue level the whole-bone step measured; see
+    :func:`clean_topology` and :func:`place_axial_ends`.
+    """
+    mask = clean_topology(labels == target, s["closing_iterations"], s["opening_iterations"])
+    if s["method"] != "whole_bone" or not mask.any():
+        return mask
+    others = (labels > 0) & (labels != target)
+    placed = place_axial_ends(mask, hu, affine, others, smoothing_mm=s["smoothing_mm"], soft_hu=soft_hu)
+    # what the cut left hanging (a rim voxel beside a removed one) is not kept: the largest piece, filled
+    return clean_topology(placed, 0, 0)
 
 
 def touches_volume_edge(mask: np.ndarray) -> bool:
@@ -811,7 +1051,7 @@ def stability_check(hu, affine, settings: dict, seg: Segmentation) -> dict:
     for name, change in references:
         entry = {"setting": name}
         try:
-            other, _, _, _ = find_bones(hu, affine, {**settings, **change})
+            other, _, other_info, _ = find_bones(hu, affine, {**settings, **change})
         except SegmentationError as err:
             entry["error"] = str(err)
             result["references"].append(entry)
@@ -819,8 +1059,8 @@ def stability_check(hu, affine, settings: dict, seg: Segmentation) -> dict:
             continue
         overlap = np.bincount(other[mask], minlength=int(other.max()) + 1)
         overlap[0] = 0
-        neighbour = clean_topology(
-            other == int(np.argmax(overlap)), settings["closing_iterations"], settings["opening_iterations"]
+        neighbour = target_mask(
+            hu, affine, other, int(np.argmax(overlap)), {**settings, **change}, other_info.get("soft_tissue_hu")
         )
         n_length, n_volume = mask_length_mm(neighbour, affine), float(neighbour.sum() * voxel_mm3)
         entry.update(length_mm=round(n_length, 2), volume_mm3=round(n_volume, 1))
