@@ -115,15 +115,10 @@ def _atomic_directory(path: str | os.PathLike) -> Iterator[Path]:
     """Yield a temporary directory beside ``path`` and move it onto ``path`` on success."""
     target = Path(path)
     with atomic_path(target) as tmp:
-        tmp.unlink()
         tmp.mkdir()
-        try:
-            yield tmp
-            if target.exists():
-                shutil.rmtree(target)
-        except BaseException:
-            shutil.rmtree(tmp, ignore_errors=True)
-            raise
+        yield tmp
+        if target.exists():
+            shutil.rmtree(target)
 
 
 def _ds(value: float) -> str:
