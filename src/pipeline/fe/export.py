@@ -2,14 +2,17 @@
 
 from __future__ import annotations
 
+import base64
+import hashlib
 import os
+import sys
+import zlib
 from pathlib import Path
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-import meshio  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.collections import PolyCollection  # noqa: E402
 
@@ -19,17 +22,89 @@ from pipeline.fe.loads import LoadHistory  # noqa: E402
 from pipeline.fe.model import FEModel  # noqa: E402
 from pipeline.io import save_figure  # noqa: E402
 
+#: zlib level of a VTU's geometry (points, connectivity, offsets, cell types), encoded once per mesh: the
+#: connectivity compresses to 0.34 of its size
+GEOMETRY_ZLIB_LEVEL = 6
+#: zlib level of the fields: float64 fields shrink by 8 % at ≈ 40 MB/s (level 1 and 6 alike), so they are stored
+#: (level 0, still a valid zlib stream) — 36 frames of a 206k-element case took 23 s of compression before
+FIELD_ZLIB_LEVEL = 0
+#: uncompressed bytes per zlib block (meshio's and VTK's default)
+VTU_BLOCK_BYTES = 32768
+_VTU_TYPES = {
+    np.dtype(np.float64): "Float64",
+    np.dtype(np.float32): "Float32",
+    np.dtype(np.int64): "Int64",
+    np.dtype(np.int32): "Int32",
+    np.dtype(np.uint8): "UInt8",
+}
+#: the last mesh's encoded geometry, by a digest of its points and tets: frames of a series share it
+_GEOMETRY: dict[bytes, bytes] = {}
+
+
+def _data_array(name: str, values: np.ndarray, level: int) -> bytes:
+    """One ``<DataArray>`` in VTK's zlib-compressed inline binary format (as meshio writes and reads it)."""
+    values = np.ascontiguousarray(values)
+    data = values.astype(values.dtype.newbyteorder("="), copy=False).tobytes()
+    blocks = [zlib.compress(data[i : i + VTU_BLOCK_BYTES], level) for i in range(0, len(data), VTU_BLOCK_BYTES)]
+    header = np.array(
+        [len(blocks), VTU_BLOCK_BYTES, len(data) - (len(blocks) - 1) * VTU_BLOCK_BYTES] + [len(b) for b in blocks],
+        dtype=np.uint32,
+    )
+    components = f' NumberOfComponents="{values.shape[1]}"' if values.ndim == 2 else ""
+    return (
+        f'<DataArray type="{_VTU_TYPES[values.dtype]}" Name="{name}"{components} format="binary">\n'.encode()
+        + base64.b64encode(header.tobytes())
+        + base64.b64encode(b"".join(blocks))
+        + b"\n</DataArray>\n"
+    )
+
+
+def _geometry(points_mm: np.ndarray, tets: np.ndarray) -> bytes:
+    points_mm, tets = np.ascontiguousarray(points_mm), np.ascontiguousarray(tets)
+    key = hashlib.blake2b(points_mm.tobytes() + tets.tobytes() + str((points_mm.dtype, tets.shape)).encode()).digest()
+    if key not in _GEOMETRY:
+        cells = tets.ravel()
+        _GEOMETRY.clear()
+        _GEOMETRY[key] = (
+            b"<Points>\n"
+            + _data_array("Points", points_mm, GEOMETRY_ZLIB_LEVEL)
+            + b"</Points>\n<Cells>\n"
+            + _data_array("connectivity", cells, GEOMETRY_ZLIB_LEVEL)
+            + _data_array("offsets", 4 * np.arange(1, len(tets) + 1, dtype=cells.dtype), GEOMETRY_ZLIB_LEVEL)
+            + _data_array("types", np.full(len(tets), 10, dtype=np.int64), GEOMETRY_ZLIB_LEVEL)  # VTK_TETRA
+            + b"</Cells>\n"
+        )
+    return _GEOMETRY[key]
+
 
 def write_vtu(path: str | Path, points_mm: np.ndarray, tets: np.ndarray, point_data: dict, cell_data: dict) -> None:
-    """Write a 4-node-tet VTU (binary, zlib) with point and cell fields."""
-    mesh = meshio.Mesh(
-        points_mm,
-        [("tetra", tets)],
-        point_data=point_data,
-        cell_data={name: [np.asarray(values)] for name, values in cell_data.items()},
-    )
+    """Write a 4-node-tet VTU (inline binary, zlib) with point and cell fields.
+
+    The layout is meshio's (``meshio.read`` and ParaView read it); the geometry is
+    compressed once per mesh and reused by every later file of the same mesh (a
+    series' frames), the fields are stored uncompressed inside the zlib format
+    (:data:`FIELD_ZLIB_LEVEL`). Byte-identical for identical input.
+    """
+    tets = np.asarray(tets)
+    if tets.ndim != 2 or tets.shape[1] != 4:
+        raise ValueError(f"write_vtu writes 4-node tets, got cells of shape {tets.shape}")
+    byte_order = "LittleEndian" if sys.byteorder == "little" else "BigEndian"
+    parts = [
+        b'<?xml version="1.0"?>\n',
+        f'<VTKFile type="UnstructuredGrid" version="0.1" byte_order="{byte_order}" '
+        'compressor="vtkZLibDataCompressor">\n<UnstructuredGrid>\n'
+        f'<Piece NumberOfPoints="{len(points_mm)}" NumberOfCells="{len(tets)}">\n'.encode(),
+        _geometry(points_mm, tets),
+    ]
+    for tag, fields in (("PointData", point_data), ("CellData", cell_data)):
+        if fields:
+            parts.append(f"<{tag}>\n".encode())
+            parts += [_data_array(name, np.asarray(values), FIELD_ZLIB_LEVEL) for name, values in fields.items()]
+            parts.append(f"</{tag}>\n".encode())
+    parts.append(b"</Piece>\n</UnstructuredGrid>\n</VTKFile>\n")
     with atomic_path(path) as tmp:
-        meshio.write(tmp, mesh, file_format="vtu")
+        with open(tmp, "wb") as f:
+            f.writelines(parts)
 
 
 def write_pvd(path: str | Path, frames: list[tuple[float, str]]) -> None:
