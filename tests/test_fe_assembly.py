@@ -7,17 +7,22 @@
   CHOLMOD factor and ARPACK on the same model;
 - several load directions solved together against one solve per direction;
 - block-wise strain histories, closed-form principal strains and the faster sorts of ``statistics`` against
-  the dense arrays, ``np.linalg.eigvalsh`` and numpy's stable sort.
+  the dense arrays, ``np.linalg.eigvalsh`` and numpy's stable sort;
+- the solver's single-precision smoother copy of K in its space-filling-curve numbering, and the threaded
+  products, against K itself;
+- the VTU writer (geometry encoded once per mesh, fields stored) against meshio's writer, read back by meshio.
 """
 
 from __future__ import annotations
 
+import meshio
 import numpy as np
 import pytest
+import scipy.sparse as sp
 from skfem import Basis, BilinearForm, ElementTetP0, ElementVector, MeshTet
 from skfem.helpers import ddot, sym_grad, trace
 
-from pipeline.fe import boundary, dynamics, elasticity, geometry, statistics, strain_stress
+from pipeline.fe import boundary, dynamics, elasticity, export, geometry, solver, statistics, strain_stress
 
 RAYLEIGH_ALPHA_PER_S, RAYLEIGH_BETA_S = 20.0, 1e-5
 
@@ -175,3 +180,63 @@ def test_statistics_sorts_equal_numpys_stable_sort():
             expected = float(np.average(v[worst], weights=w[worst]))
             statistic = {"statistic": "worst_volume", "volume_mm3": volume_mm3}
             assert statistics.robust_max(values, volumes, eligible, statistic) == expected
+
+
+def test_smoother_copy_in_curve_order_and_threaded_products_equal_K(tube):
+    K = sp.csr_matrix(tube.K)
+    nodes = solver.spatial_order(tube.basis.doflocs[:, ::3].T)
+    assert np.array_equal(np.sort(nodes), np.arange(K.shape[0] // 3))
+    order = (3 * nodes[:, None] + np.arange(3)).ravel()
+    single = solver._permuted_float32(K, order)
+    assert single.dtype == np.float32 and single.indices.base is not K.indices.base
+    x = np.random.default_rng(5).standard_normal((K.shape[0], 3))
+    expected = (K @ x)[order]
+    np.testing.assert_allclose(single @ x[order].astype(np.float32), expected, rtol=0, atol=1e-6 * abs(expected).max())
+    split = solver.RowSplit(K, threads=2)
+    assert len(split.parts) == 2
+    np.testing.assert_array_equal(split @ x, K @ x)
+    np.testing.assert_array_equal(split @ x[:, 0], K @ x[:, 0])
+    assert (solver.RowSplit(single, threads=2) @ x[:, :2].astype(np.float32)).dtype == np.float32
+
+
+def test_chunked_strain_and_displacement_maxima_equal_the_dense_evaluation(tube, monkeypatch):
+    rng = np.random.default_rng(6)
+    response = dynamics.Response(
+        t_s=np.arange(9.0), vectors=rng.standard_normal((tube.basis.N, 4)), coeffs=rng.standard_normal((4, 9))
+    )
+    monkeypatch.setattr(strain_stress, "ELEMENTS_PER_CHUNK", 37)  # several chunks, a short last one
+    monkeypatch.setattr(dynamics, "NODES_PER_CHUNK", 53)
+    history = response.element_strains(tube.strain_op)
+    dense = np.asarray(history)
+    np.testing.assert_allclose(
+        strain_stress.equivalent_strain(history, tube.nu),
+        strain_stress.equivalent_strain(dense, tube.nu),
+        rtol=1e-14,
+    )
+    u = (response.vectors @ response.coeffs).reshape(-1, 3, 9)
+    np.testing.assert_allclose(response.max_displacement_mm(), np.sqrt((u**2).sum(axis=1)).max(axis=0), rtol=1e-14)
+
+
+def test_vtu_frames_read_back_as_meshio_writes_them(tmp_path):
+    rng = np.random.default_rng(8)
+    points, tets = rng.random((40, 3)), rng.integers(0, 40, (70_000, 4))  # cells over several zlib blocks
+    point_data = {"displacement_mm": rng.standard_normal((40, 3))}
+    cell_data = {"von_mises_MPa": rng.random(70_000), "excluded_from_robust": rng.integers(0, 2, 70_000, np.uint8)}
+    meshio.write(
+        tmp_path / "meshio.vtu",
+        meshio.Mesh(points, [("tetra", tets)], point_data=point_data, cell_data={k: [v] for k, v in cell_data.items()}),
+    )
+    export.write_vtu(tmp_path / "a.vtu", points, tets, point_data, cell_data)
+    export.write_vtu(tmp_path / "b.vtu", points, tets, point_data, cell_data)  # the geometry from the cache
+    export.write_vtu(tmp_path / "other.vtu", points[::-1].copy(), tets, point_data, cell_data)
+    reference = meshio.read(tmp_path / "meshio.vtu")
+    assert (tmp_path / "a.vtu").read_bytes() == (tmp_path / "b.vtu").read_bytes()
+    for name, expected_points in (("a", points), ("other", points[::-1])):
+        mesh = meshio.read(tmp_path / f"{name}.vtu")
+        np.testing.assert_array_equal(mesh.points, expected_points)
+        assert mesh.cells[0].type == "tetra"
+        np.testing.assert_array_equal(mesh.cells[0].data, reference.cells[0].data)
+        np.testing.assert_array_equal(mesh.point_data["displacement_mm"], reference.point_data["displacement_mm"])
+        for key, values in reference.cell_data.items():
+            assert mesh.cell_data[key][0].dtype == values[0].dtype
+            np.testing.assert_array_equal(mesh.cell_data[key][0], values[0])

@@ -35,8 +35,16 @@ from scipy.sparse.linalg import LinearOperator, eigsh
 
 from pipeline.fe import boundary, elasticity
 from pipeline.fe.model import FEModel
-from pipeline.fe.solver import LOBPCG_ITERATIONS, RowSplit, TwoLevelSolver, factorize, lobpcg_lowest, one_blas_thread
-from pipeline.fe.strain_stress import StrainHistory
+from pipeline.fe.solver import (
+    LOBPCG_ITERATIONS,
+    RowSplit,
+    TwoLevelSolver,
+    factorize,
+    lobpcg_lowest,
+    one_blas_thread,
+    spatial_order,
+)
+from pipeline.fe.strain_stress import StrainHistory, in_chunks
 from pipeline.logs import Progress
 
 NEWMARK_GAMMA = 0.5
@@ -44,6 +52,8 @@ NEWMARK_BETA = 0.25
 #: above this many free DOFs K is solved iteratively (two-level PCG) instead of factorised: at 265k free DOFs
 #: (57k 10-node tets) the two are about as fast, at 943k the factor alone needs 7.3 GB and 104 s
 DIRECT_MAX_FREE_DOFS = 300_000
+#: nodes per chunk of :meth:`Response.max_displacement_mm`
+NODES_PER_CHUNK = 2048
 #: guard vectors LOBPCG carries beyond the wanted modes (speeds up convergence of the last wanted one)
 LOBPCG_GUARD_VECTORS = 4
 
@@ -66,14 +76,22 @@ class Response:
         return self.vectors @ self.coeffs[:, step]
 
     def max_displacement_mm(self, steps_per_block: int = 64) -> np.ndarray:
-        """Largest nodal displacement magnitude (mm) at each time, computed in blocks of steps to bound memory."""
-        out = np.empty(self.coeffs.shape[1])
-        for start in range(0, out.size, steps_per_block):
-            block = (self.vectors @ self.coeffs[:, start : start + steps_per_block]).reshape(
-                -1, 3, out[start : start + steps_per_block].size
-            )
-            out[start : start + steps_per_block] = np.sqrt((block**2).sum(axis=1)).max(axis=0)
-        return out
+        """Largest nodal displacement magnitude (mm) at each time.
+
+        Nodes in chunks (on two threads), each over all steps: the squared magnitudes of a chunk stay in
+        cache, and the square root is taken of the maxima only (the same values: the root is monotonic).
+        ``steps_per_block`` is not used any more (kept for callers).
+        """
+        nodal = self.vectors.reshape(-1, 3, self.vectors.shape[1])
+
+        def chunk(nodes: slice) -> np.ndarray:
+            x, y, z = (nodal[nodes, a] @ self.coeffs for a in range(3))
+            np.square(x, out=x)
+            x += np.square(y, out=y)
+            x += np.square(z, out=z)
+            return x.max(axis=0)
+
+        return np.sqrt(np.max(in_chunks(nodal.shape[0], NODES_PER_CHUNK, chunk), axis=0))
 
     def element_strains(self, strain_op: sp.csr_matrix) -> StrainHistory:
         """Element mean strains, shape (n_elements, n_times, 6), evaluated on demand.
@@ -145,7 +163,8 @@ class _TwoLevelSystem:
         prolongation = sp.csc_matrix(elasticity.vertex_prolongation(model.basis))[:, coarse_free]
         self.coarse_M = _submatrix(elasticity.mass_matrix(vertex_basis, model.density_t_mm3), coarse_free)
         coarse_K = _submatrix(elasticity.stiffness_matrix(vertex_basis, model.E_MPa, model.nu), coarse_free)
-        self.solver = TwoLevelSolver(model.K, constrained, prolongation, coarse_K)
+        node_order = spatial_order(model.basis.doflocs[:, ::3].T)
+        self.solver = TwoLevelSolver(model.K, constrained, prolongation, coarse_K, node_order)
         self.M = RowSplit(model.M)
         log.info("two-level solver: %d DOFs, %d coarse (4-node) DOFs", model.basis.N, coarse_K.shape[0])
 
@@ -165,6 +184,7 @@ class _TwoLevelSystem:
             which="LM",
             OPinv=op_inv,
             v0=np.ones(solver.coarse_matrix.shape[0]),
+            tol=1e-4,  # only a start for LOBPCG, 6 % off the 10-node modes: 34 solves instead of 43 (206k tets)
         )
         M = _MaskedProduct(self.M, solver)
         return lobpcg_lowest(solver, M, solver.precondition, solver.prolongation @ coarse_phi, n_modes)

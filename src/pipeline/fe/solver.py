@@ -16,13 +16,13 @@ two-level preconditioner and :func:`lobpcg_lowest` finds the lowest modes
 from __future__ import annotations
 
 import contextlib
+import math
 from collections.abc import Callable, Iterator
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 import scipy.linalg
 import scipy.sparse as sp
-from scipy.sparse.linalg import LinearOperator, eigsh
 from sksparse.cholmod import CholmodNotPositiveDefiniteError, cholesky
 from threadpoolctl import threadpool_limits
 
@@ -70,9 +70,18 @@ def one_blas_thread() -> Iterator[None]:
 
 #: worker threads for sparse products with a block of vectors (scipy's sparse kernels release the GIL)
 MATMAT_THREADS = 2
-#: Chebyshev smoothing degree of the two-level V-cycle (28 PCG iterations to 1e-10 on 265k DOFs; 94 with
-#: one damped Jacobi step; 21 with degree 3 but more products per iteration)
-CHEBYSHEV_DEGREE = 2
+#: Chebyshev smoothing degree of the two-level V-cycle (2·degree K products per V-cycle). At 250k DOFs, PCG to
+#: 1e-8 took 41 / 24 / 18 / 15 / 13 iterations with degree 1 / 2 / 3 / 4 / 5 (about the same time for degrees
+#: 2–5), and LOBPCG from the 4-node modes reached frequencies within 2.5e-7 of ARPACK's in 5 iterations with
+#: degree 2 and in 3 with degree 4 (docs/decisions.md, "FE at 200k elements")
+CHEBYSHEV_DEGREE = 4
+#: the smoothed part of the spectrum of D⁻¹K: [λmax / CHEBYSHEV_RATIO, λmax]
+CHEBYSHEV_RATIO = 30.0
+#: relative residual of the static PCG solves: at 250k DOFs 1e-8 (24 iterations) and 1e-10 (28) both gave
+#: displacements and strains within 5e-11 of CHOLMOD's, 1e-6 (19) within 5e-9 (docs/decisions.md)
+STATIC_RTOL = 1e-8
+#: Lanczos steps of the estimate of λmax(D⁻¹K) for the Chebyshev smoother
+LANCZOS_STEPS = 15
 #: iterations of each :func:`lobpcg_lowest` call (for logs and benchmarks)
 LOBPCG_ITERATIONS: list[int] = []
 
@@ -80,9 +89,9 @@ LOBPCG_ITERATIONS: list[int] = []
 class RowSplit:
     """``A @ X`` with A's rows split across threads (views of A's arrays, no copy).
 
-    scipy's CSR kernels release the GIL, so a product with a block of vectors runs
-    on both cores (≈ 1.8× faster for 8–16 columns; a single vector is memory-bound
-    and gains nothing, so it runs on one thread).
+    scipy's CSR kernels release the GIL, so a product runs on both cores: 1.8× faster on a 943k-DOF
+    stiffness for one vector (0.088 → 0.048 s in single precision) as for a block of 16 (0.243 → 0.133 s),
+    when the cores are free.
     """
 
     def __init__(self, matrix: sp.csr_matrix, threads: int = MATMAT_THREADS):
@@ -100,17 +109,21 @@ class RowSplit:
             self.parts.append((r0, r1, part))
 
     def __matmul__(self, X: np.ndarray) -> np.ndarray:
-        if X.ndim == 1 or X.shape[1] < 4 or len(self.parts) == 1:
+        if len(self.parts) == 1 or X.shape[0] < 10_000:
             return self.matrix @ X
-        out = np.empty((self.shape[0], X.shape[1]))
+        # the product's own type (a float32 matrix on float32 vectors stays float32)
+        out = np.empty((self.shape[0],) + X.shape[1:], dtype=np.result_type(self.matrix.dtype, X.dtype))
         X = np.ascontiguousarray(X)
 
         def run(part):
             r0, r1, block = part
             out[r0:r1] = block @ X
 
-        with ThreadPoolExecutor(len(self.parts)) as pool:
-            list(pool.map(run, self.parts))
+        with ThreadPoolExecutor(len(self.parts) - 1) as pool:
+            others = [pool.submit(run, part) for part in self.parts[1:]]
+            run(self.parts[0])  # on this thread, which would only wait
+            for future in others:
+                future.result()
         return out
 
 
@@ -142,9 +155,17 @@ class TwoLevelSolver:
     V-cycle (smooth, coarse correction, smooth) per PCG iteration. Vectors are
     full-length DOF vectors that are zero at the constrained DOFs: the operator
     is Π K Π on them (Π zeroes constrained DOFs), so no constrained copy of K
-    is formed. Memory is K's plus a few vectors and the coarse factor, where
-    CHOLMOD's factor of a 943k-DOF 10-node stiffness held 916 M non-zeros
-    (7.3 GB; docs/decisions.md, "FE at 200k elements").
+    is formed. CHOLMOD's factor of a 943k-DOF 10-node stiffness held 916 M
+    non-zeros (7.3 GB; docs/decisions.md, "FE at 200k elements").
+
+    The V-cycle runs in single precision on a copy of K whose nodes are
+    renumbered along a space-filling curve (``node_order``): its products move
+    8 instead of 12 bytes per non-zero, and with neighbouring nodes numbered
+    together a product with a block of 16 vectors gathers its rows from cache
+    (2× faster than in scikit-fem's numbering, where the edge nodes follow all
+    vertices). PCG and LOBPCG residuals are products with K itself in double
+    precision, so their answers are as accurate as before. Memory: K's float32
+    copy (8 bytes per non-zero), a few vectors and the coarse factor.
 
     Parameters
     ----------
@@ -156,31 +177,49 @@ class TwoLevelSolver:
         Coarse → fine interpolation onto the unconstrained coarse DOFs.
     coarse_matrix : scipy.sparse matrix, shape (n_coarse, n_coarse)
         SPD coarse matrix (the 4-node stiffness restricted to its unconstrained DOFs).
+    node_order : ndarray of int, shape (n / 3,), optional
+        The nodes in the order the smoother numbers them (e.g. :func:`spatial_order` of their positions).
     """
 
     def __init__(
-        self, matrix: sp.spmatrix, constrained: np.ndarray, prolongation: sp.spmatrix, coarse_matrix: sp.spmatrix
+        self,
+        matrix: sp.spmatrix,
+        constrained: np.ndarray,
+        prolongation: sp.spmatrix,
+        coarse_matrix: sp.spmatrix,
+        node_order: np.ndarray | None = None,
     ):
         self.matrix = RowSplit(matrix)
+        K = self.matrix.matrix
+        n = K.shape[0]
         self.constrained = np.asarray(constrained, dtype=bool)
+        node_order = np.arange(n // 3) if node_order is None else np.asarray(node_order)
+        #: DOF of each row of the smoother's numbering
+        self.order = (3 * node_order[:, None] + np.arange(3)).ravel()
+        self.inverse_order = np.empty_like(self.order)
+        self.inverse_order[self.order] = np.arange(n)
+        self.smoother_matrix = RowSplit(_permuted_float32(K, self.order))
+        self.smoother_constrained = self.constrained[self.order]
         prolongation = sp.csr_matrix(prolongation, copy=True)
         prolongation.data[np.repeat(self.constrained, np.diff(prolongation.indptr))] = 0.0
         prolongation.eliminate_zeros()
         self.prolongation = prolongation
         self.restriction = prolongation.T.tocsr()
+        self.prolongation32 = prolongation[self.order].astype(np.float32)
+        self.restriction32 = self.prolongation32.T.tocsr()
         self.coarse_matrix = sp.csr_matrix(coarse_matrix)
         self.coarse_solve = factorize(self.coarse_matrix)
-        self.block_inverse = nodal_block_inverse(self.matrix.matrix, self.constrained)
+        #: 3 × 3 nodal diagonal blocks' inverses in the smoother's numbering
+        self.block_inverse = nodal_block_inverse(K, self.constrained)[node_order]
         # as a block-diagonal sparse matrix: one C product instead of a batched einsum (3× faster on 16 columns)
         n_nodes = self.block_inverse.shape[0]
         self.jacobi_matrix = sp.bsr_matrix(
-            (self.block_inverse, np.arange(n_nodes), np.arange(n_nodes + 1)), shape=matrix.shape
+            (self.block_inverse.astype(np.float32), np.arange(n_nodes), np.arange(n_nodes + 1)), shape=K.shape
         ).tocsr()
-        # Lanczos to ARPACK's tol 1e-2 came out 7.5 % low (2.66 against 2.88 converged) in 0.4 s where the
-        # converged value took 1.5 s: a generous margin costs 1–2 PCG iterations, too small a one 25
+        # a few Lanczos steps underestimate λmax (15 steps: 2.88 of 2.91 converged at 250k DOFs); Chebyshev must
+        # not: too small an upper bound cost 25 PCG iterations, a generous margin 1–2
         self.lambda_max = 1.25 * self._largest_jacobi_eigenvalue()
         self.iterations: list[int] = []
-        self.kind = "vcycle"
 
     @property
     def shape(self) -> tuple[int, int]:
@@ -195,68 +234,77 @@ class TwoLevelSolver:
         """Π K X for X zero at the constrained DOFs."""
         return self.mask(self.matrix @ X)
 
-    def _largest_jacobi_eigenvalue(self) -> float:
-        """Largest eigenvalue of D⁻¹K (D the nodal blocks) by a few Lanczos steps (within ≈ 10 %).
+    def _smoother_product(self, X: np.ndarray) -> np.ndarray:
+        """Π K X in single precision and the smoother's numbering (X float32, zero at the constrained DOFs)."""
+        out = self.smoother_matrix @ X
+        out[self.smoother_constrained] = 0.0
+        return out
 
-        Chebyshev smoothing must not underestimate it: 8 power iterations gave
-        2.43 where the value is 2.88, and PCG then needed 51 iterations instead of 25.
+    def _largest_jacobi_eigenvalue(self, steps: int = LANCZOS_STEPS) -> float:
+        """Largest eigenvalue of D⁻¹K (D the nodal blocks) from ``steps`` Lanczos steps (a lower bound, ≈ 1 % low).
+
+        Lanczos on D⁻¹K in the D inner product (K and D⁻¹ products only, in single precision; the
+        eigenvalue estimate needs no more). ARPACK to a tolerance of 1e-2 took 2.5× the products and came
+        out 7.5 % low (2.66 against 2.88 converged) where 8 power iterations gave 2.43, with which
+        Chebyshev smoothing made PCG take 51 iterations instead of 25.
         """
-        free = ~self.constrained
-        n = int(free.sum())
-
-        def on_free(function):
-            def apply(x):
-                full = np.zeros(self.shape[0])
-                full[free] = x
-                return function(full)[free]
-
-            return LinearOperator((n, n), matvec=apply, dtype=float)
-
-        blocks = np.linalg.inv(self.block_inverse)
-        D = on_free(lambda x: np.einsum("nac,nc->na", blocks, x.reshape(-1, 3)).ravel())
-        values = eigsh(
-            on_free(lambda x: self @ x),
-            k=1,
-            M=D,
-            Minv=on_free(self.jacobi),
-            which="LA",
-            tol=1e-2,
-            v0=np.ones(n),
-            return_eigenvectors=False,
-        )
-        return float(values[0])
+        v = np.random.default_rng(0).standard_normal(self.shape[0]).astype(np.float32)
+        v[self.smoother_constrained] = 0.0
+        Dv = np.linalg.solve(self.block_inverse, v.reshape(-1, 3, 1).astype(float)).ravel().astype(np.float32)
+        scale = math.sqrt(float(v @ Dv))
+        v, Dv = v / scale, Dv / scale
+        previous_Dv, beta = np.zeros_like(v), 0.0
+        alphas, betas = [], []
+        for _ in range(steps):
+            Kv = self._smoother_product(v)  # = D w for the next Lanczos vector w = D⁻¹ K v
+            alpha = float(v @ Kv)
+            Dw = Kv - alpha * Dv - beta * previous_Dv
+            w = self.jacobi(Dw)
+            beta = math.sqrt(max(float(w @ Dw), 0.0))  # a Python float: keeps the vectors float32
+            alphas.append(alpha)
+            if beta == 0.0:
+                break
+            betas.append(beta)
+            previous_Dv, v, Dv = Dv, w / beta, Dw / beta
+        return float(scipy.linalg.eigvalsh_tridiagonal(np.array(alphas), np.array(betas[: len(alphas) - 1]))[-1])
 
     def jacobi(self, R: np.ndarray) -> np.ndarray:
-        """D⁻¹ R, D the 3 × 3 nodal diagonal blocks of K."""
+        """D⁻¹ R, D the 3 × 3 nodal diagonal blocks of K (single precision, the smoother's numbering)."""
         return self.jacobi_matrix @ R
 
     def _chebyshev(self, R: np.ndarray, X: np.ndarray | None) -> np.ndarray:
-        """``CHEBYSHEV_DEGREE`` Chebyshev steps for K X = R on [λmax/30, λmax] of D⁻¹K."""
+        """``CHEBYSHEV_DEGREE`` Chebyshev steps for K X = R on [λmax/30, λmax] of D⁻¹K (single precision)."""
         upper = self.lambda_max
-        lower = upper / 30.0
+        lower = upper / CHEBYSHEV_RATIO
         theta, delta = 0.5 * (upper + lower), 0.5 * (upper - lower)
         sigma = theta / delta
         rho = 1.0 / sigma
-        residual = R if X is None else R - self @ X
-        step = self.jacobi(residual) / theta
-        X = step if X is None else X + step
+        residual = R if X is None else R - self._smoother_product(X)
+        step = self.jacobi(residual)
+        step *= np.float32(1.0 / theta)
+        X = step.copy() if X is None else X + step
         for _ in range(CHEBYSHEV_DEGREE - 1):
-            residual = residual - self @ step
+            residual = residual - self._smoother_product(step)
             rho_next = 1.0 / (2.0 * sigma - rho)
-            step = rho_next * rho * step + (2.0 * rho_next / delta) * self.jacobi(residual)
+            step *= np.float32(rho_next * rho)
+            step += np.float32(2.0 * rho_next / delta) * self.jacobi(residual)
             rho = rho_next
-            X = X + step
+            X += step
         return X
 
     def precondition(self, R: np.ndarray) -> np.ndarray:
-        """One symmetric V-cycle applied to ``R`` (n,) or (n, k), zero at the constrained DOFs."""
-        if self.kind == "additive":
-            return self.prolongation @ self.coarse_solve(self.restriction @ R) + self.jacobi(R) / self.lambda_max
-        X = self._chebyshev(R, None)
-        X = X + self.prolongation @ self.coarse_solve(self.restriction @ (R - self @ X))
-        return self._chebyshev(R, X)
+        """One symmetric V-cycle applied to ``R`` (n,) or (n, k), zero at the constrained DOFs.
 
-    def solve(self, B: np.ndarray, rtol: float = 1e-10, maxiter: int = 500) -> np.ndarray:
+        Smoothing, restriction and prolongation in single precision, the coarse solve (CHOLMOD) in double;
+        the result is double.
+        """
+        R32 = R.astype(np.float32)[self.order]
+        X = self._chebyshev(R32, None)
+        coarse = self.coarse_solve((self.restriction32 @ (R32 - self._smoother_product(X))).astype(float))
+        X += self.prolongation32 @ coarse.astype(np.float32)
+        return self._chebyshev(R32, X)[self.inverse_order].astype(float)
+
+    def solve(self, B: np.ndarray, rtol: float = STATIC_RTOL, maxiter: int = 500) -> np.ndarray:
         """K⁻¹ B on the unconstrained DOFs by PCG, each column to ``rtol`` relative residual.
 
         ``B`` (n,) or (n, k) full-length; its constrained entries are ignored and
@@ -269,8 +317,53 @@ class TwoLevelSolver:
     __call__ = solve
 
 
+def spatial_order(points: np.ndarray, bits: int = 21) -> np.ndarray:
+    """Indices that sort ``points`` (n, 3) along a Morton (Z-order) space-filling curve.
+
+    Points close in space get close indices, whatever the shape (unlike a sort along one axis), in
+    O(n log n) (reverse Cuthill–McKee on the 10-node graph of 206k tets: 4.7 s, with the same speed-up
+    of the products).
+    """
+    points = np.asarray(points, dtype=float)
+    span = float(np.ptp(points, axis=0).max()) or 1.0
+    q = ((points - points.min(axis=0)) / span * (2**bits - 1)).astype(np.uint64)
+
+    def spread(v):  # bit i of v to bit 3i
+        v = v & np.uint64(0x1FFFFF)
+        for shift, mask in ((32, 0x1F00000000FFFF), (16, 0x1F0000FF0000FF), (8, 0x100F00F00F00F00F)):
+            v = (v | v << np.uint64(shift)) & np.uint64(mask)
+        v = (v | v << np.uint64(4)) & np.uint64(0x10C30C30C30C30C3)
+        return (v | v << np.uint64(2)) & np.uint64(0x1249249249249249)
+
+    code = spread(q[:, 0]) | spread(q[:, 1]) << np.uint64(1) | spread(q[:, 2]) << np.uint64(2)
+    return np.argsort(code, kind="stable")
+
+
+def _permuted_float32(matrix: sp.csr_matrix, order: np.ndarray) -> sp.csr_matrix:
+    """``matrix[order][:, order]`` in single precision (column indices left unsorted within each row)."""
+    inverse = np.empty(order.size, dtype=np.int32)
+    inverse[order] = np.arange(order.size, dtype=np.int32)
+    single = _with_data(matrix, matrix.data.astype(np.float32))
+    rows = single[order]  # scipy's C row gather
+    del single
+    rows.indices = inverse[rows.indices]
+    rows.has_sorted_indices = False
+    return rows
+
+
+def _with_data(matrix: sp.csr_matrix, data: np.ndarray) -> sp.csr_matrix:
+    """``matrix``'s structure (its index arrays, not copies) with other values."""
+    out = sp.csr_matrix(matrix.shape, dtype=data.dtype)
+    out.data, out.indices, out.indptr = data, matrix.indices, matrix.indptr
+    return out
+
+
 def pcg(matrix, precondition: Callable, B: np.ndarray, rtol: float = 1e-10, maxiter: int = 500):
-    """Preconditioned conjugate gradients for SPD ``matrix``, one independent recurrence per column of B.
+    """Flexible preconditioned conjugate gradients for SPD ``matrix``, one independent recurrence per column of B.
+
+    β is Polak–Ribière's, rᵀ(z − z_prev)/(r_prevᵀ z_prev), which keeps the convergence of PCG when the
+    preconditioner is not exactly the same linear map at every iteration (a single-precision V-cycle:
+    with Fletcher–Reeves' β the iterations stall near the preconditioner's rounding level).
 
     Returns
     -------
@@ -298,10 +391,10 @@ def pcg(matrix, precondition: Callable, B: np.ndarray, rtol: float = 1e-10, maxi
         R -= alpha * Q
         if np.all(np.linalg.norm(R, axis=0) <= rtol * norms):
             return (X[:, 0] if single else X), iteration
-        Z = precondition(R)
-        rz_next = np.einsum("ij,ij->j", R, Z)
-        P = Z + (rz_next / rz) * P
-        rz = rz_next
+        Z_next = precondition(R)
+        rz_next = np.einsum("ij,ij->j", R, Z_next)
+        P = Z_next + ((rz_next - np.einsum("ij,ij->j", R, Z)) / rz) * P
+        Z, rz = Z_next, rz_next
     raise RuntimeError(f"PCG did not reach a relative residual of {rtol:g} in {maxiter} iterations")
 
 
@@ -320,10 +413,17 @@ def lobpcg_lowest(
     ones, which speeds up convergence of the last wanted pair. With T the
     preconditioner (≈ K⁻¹) and r = K x − λ M x, rᵀ T r / λ estimates the
     relative error of λ (errors are quadratic in r); iteration stops when it is
-    below ``eigenvalue_rtol`` for the ``n_wanted`` lowest pairs and their
-    Ritz values moved by less than 10× that in the last step. Pairs already
-    converged get no new search direction (soft locking), which also avoids
-    the loss of orthogonality that scaling their vanishing residuals causes.
+    below half ``eigenvalue_rtol`` for the ``n_wanted`` lowest pairs (against
+    ARPACK at 250k DOFs the estimate was 0.6–0.75 of the true error at every
+    iteration). Pairs already converged get no new search direction (soft
+    locking).
+
+    Each step is one Rayleigh–Ritz on [X, W, P] (W = T R of the active pairs,
+    P the previous correction of the same pairs) done on the small Gram
+    matrices of the raw blocks: their M-orthonormalisation is a small
+    eigen-decomposition, not new (n × m) blocks, so a step costs the products
+    with T, K and M, ten (n × m)ᵀ(n × m) Gram blocks and the combinations of
+    the new X, KX, MX, P, KP and MP.
 
     Returns
     -------
@@ -336,63 +436,108 @@ def lobpcg_lowest(
     RuntimeError
         If not converged within ``maxiter`` iterations.
     """
-
-    def gram(blocks_a, blocks_b):
-        return np.block([[a.T @ b for b in blocks_b] for a in blocks_a])
-
-    def rayleigh_ritz(S, KS, MS):
-        """Ritz values and coefficients on the basis given as lists of blocks (no (n × 3m) copy is formed)."""
-        gram_K, gram_M = gram(S, KS), gram(S, MS)
-        return scipy.linalg.eigh(0.5 * (gram_K + gram_K.T), 0.5 * (gram_M + gram_M.T))
-
-    def combine(blocks, C):
-        out, start = None, 0
-        for block in blocks:
-            part = block @ C[start : start + block.shape[1]]
-            out = part if out is None else out + part
-            start += block.shape[1]
-        return out
-
-    def m_orthonormal(W, MW, KW):
-        gram_M = W.T @ MW
-        values, vectors = np.linalg.eigh(0.5 * (gram_M + gram_M.T))
-        keep = values > values.max() * 1e-12
-        T = vectors[:, keep] / np.sqrt(values[keep])
-        return W @ T, MW @ T, KW @ T
-
-    m = X.shape[1]
-    X, MX, KX = m_orthonormal(X, mass @ X, matrix @ X)
-    values, C = rayleigh_ritz([X], [KX], [MX])
-    m = min(m, values.size)
-    X, KX, MX, values = X @ C[:, :m], KX @ C[:, :m], MX @ C[:, :m], values[:m]
+    KX, MX = matrix @ X, mass @ X
+    values, C = _rayleigh_ritz(_symmetric(X.T @ KX), _symmetric(X.T @ MX))
+    m = min(X.shape[1], values.size)
+    C = C[:, :m]
+    X, KX, MX, values = X @ C, KX @ C, MX @ C, values[:m]
     P = KP = MP = None
     error_estimate = np.full(m, np.inf)
-    change = np.full(n_wanted, np.inf)
     for iteration in range(maxiter):
-        active = error_estimate >= 0.1 * eigenvalue_rtol
-        R = KX[:, active] - MX[:, active] * values[active]
+        active = np.flatnonzero(error_estimate >= 0.1 * eigenvalue_rtol)
+        if active.size == m:
+            R = MX * -values
+            R += KX
+        else:
+            R = KX[:, active] - MX[:, active] * values[active]
         W = precondition(R)
         error_estimate[active] = np.abs(np.einsum("ij,ij->j", R, W)) / np.abs(values[active])
         del R
-        if np.all(error_estimate[:n_wanted] < eigenvalue_rtol) and np.all(change < 10.0 * eigenvalue_rtol):
+        if np.all(error_estimate[:n_wanted] < 0.5 * eigenvalue_rtol):
             LOBPCG_ITERATIONS.append(iteration)
             return values[:n_wanted], X[:, :n_wanted]
-        W -= X @ (MX.T @ W)  # M-orthogonal to X
-        W, MW, KW = m_orthonormal(W, mass @ W, matrix @ W)
-        S, KS, MS = [X, W], [KX, KW], [MX, MW]
-        if P is not None:
-            P, MP, KP = m_orthonormal(P, MP, KP)
-            S, KS, MS = S + [P], KS + [KP], MS + [MP]
-        try:
-            new_values, C = rayleigh_ritz(S, KS, MS)
-        except np.linalg.LinAlgError:  # ill-conditioned Gram matrix: restart without the P block
-            S, KS, MS = S[:2], KS[:2], MS[:2]
-            new_values, C = rayleigh_ritz(S, KS, MS)
+        KW, MW = matrix @ W, mass @ W
+        blocks = [(W, KW, MW)] + ([] if P is None else [(P, KP, MP)])
+        new_values, C = _lobpcg_step(values, X, KX, MX, blocks)
+        if C is None:  # [X, W, P] numerically dependent: the step without P
+            blocks = blocks[:1]
+            new_values, C = _lobpcg_step(values, X, KX, MX, blocks)
         C = C[:, :m]
-        rest = C[X.shape[1] :]  # the W and P parts: the next search direction
-        P, KP, MP = combine(S[1:], rest), combine(KS[1:], rest), combine(MS[1:], rest)
-        X, KX, MX = X @ C[: X.shape[1]] + P, KX @ C[: X.shape[1]] + KP, MX @ C[: X.shape[1]] + MP
-        del S, KS, MS, W, KW, MW
-        change = np.abs(new_values[:n_wanted] / values[:n_wanted] - 1.0)
         values = new_values[:m]
+        # the next correction P = [W, P] C_rest of the pairs still active, then X = X C_x + [W, P] C_rest;
+        # the old blocks are released as the new ones are formed (at most two new (n × m) blocks at a time)
+        rest = C[m:]
+        old = [X, KX, MX]
+        parts = [[block[part] for block in blocks] for part in range(3)]
+        del X, KX, MX, P, KP, MP, W, KW, MW, blocks
+        new = []
+        for part in range(3):  # the vectors, their K and their M products
+            combined = _combine(parts[part], rest)
+            parts[part] = None
+            updated = old[part] @ C[:m]
+            old[part] = None
+            updated += combined
+            new.append((combined if active.size == m else combined[:, active], updated))
+            del combined, updated
+        (P, X), (KP, KX), (MP, MX) = new
+        del new
     raise RuntimeError(f"LOBPCG did not converge in {maxiter} iterations")
+
+
+def _symmetric(A: np.ndarray) -> np.ndarray:
+    return 0.5 * (A + A.T)
+
+
+#: directions of an LOBPCG basis whose M-Gram eigenvalue (of the column-normalised basis) is below this are
+#: dropped as numerically dependent
+GRAM_DROP = 1e-10
+
+
+def _rayleigh_ritz(gram_K: np.ndarray, gram_M: np.ndarray) -> tuple[np.ndarray, np.ndarray | None]:
+    """Ritz values (ascending) and coefficients of the basis with these Gram matrices.
+
+    The basis is M-orthonormalised through ``gram_M``'s eigen-decomposition after scaling its columns to unit
+    M-norm; directions below :data:`GRAM_DROP` are dropped. Coefficients are M-orthonormal.
+    """
+    scale = 1.0 / np.sqrt(np.abs(np.diag(gram_M)))
+    d, V = np.linalg.eigh(_symmetric(gram_M * np.outer(scale, scale)))
+    keep = d > GRAM_DROP * d.max()
+    B = (V[:, keep] / np.sqrt(d[keep])) * scale[:, None]
+    values, Y = np.linalg.eigh(_symmetric(B.T @ gram_K @ B))
+    return values, B @ Y
+
+
+def _lobpcg_step(values, X, KX, MX, blocks):
+    """Rayleigh–Ritz on [X, *blocks] with X M-orthonormal Ritz vectors (XᵀKX = diag(values))."""
+    m = X.shape[1]
+    widths = [m] + [b[0].shape[1] for b in blocks]
+    starts = np.concatenate([[0], np.cumsum(widths)])
+    gram_K = np.zeros((starts[-1], starts[-1]))
+    gram_M = np.zeros_like(gram_K)
+    gram_K[:m, :m], gram_M[:m, :m] = np.diag(values), np.eye(m)
+    vectors = [X] + [b[0] for b in blocks]
+    K_products = [KX] + [b[1] for b in blocks]
+    M_products = [MX] + [b[2] for b in blocks]
+    for i in range(len(vectors)):
+        for j in range(max(i, 1), len(vectors)):
+            rows, cols = slice(starts[i], starts[i + 1]), slice(starts[j], starts[j + 1])
+            gram_K[rows, cols] = vectors[i].T @ K_products[j]
+            gram_M[rows, cols] = vectors[i].T @ M_products[j]
+            gram_K[cols, rows], gram_M[cols, rows] = gram_K[rows, cols].T, gram_M[rows, cols].T
+    new_values, C = _rayleigh_ritz(gram_K, gram_M)
+    if C.shape[1] < m:
+        return new_values, None
+    return new_values, C
+
+
+def _combine(blocks: list[np.ndarray], C: np.ndarray) -> np.ndarray:
+    """Σ blocks[i] @ C[rows of block i] without concatenating the blocks."""
+    out, start = None, 0
+    for block in blocks:
+        part = block @ C[start : start + block.shape[1]]
+        if out is None:
+            out = part
+        else:
+            out += part
+        start += block.shape[1]
+    return out
