@@ -9,14 +9,15 @@ Usage::
     python benchmarks/bench_fe.py --convergence       # Table 3 figures on three meshes of the same tube
     python benchmarks/bench_fe.py --element-order 4 --sizes 200000  # 4-node tets
 
-One case = what the ``fe_case`` rule does for one φ_arm: build the model, static solution, modes, modal
-transient, stresses and strains of every element at every step with the Table 3 statistics
-(``case.evaluate``), and, unless ``--no-outputs``, the files ``run_case`` writes (static.vtu, peaks.vtu, a VTU
-frame every ``export_every_n_steps``, series.pvd, model.inp) into a temporary directory. Each size runs in a
-fresh interpreter so that its peak memory (max RSS) is its own. The load is a fall-like GRF (sine², 2400 N,
+One case = one φ_arm alone: build the model, static solution, modes, modal transient, stresses and strains of
+every element at every step with the Table 3 statistics (``case.evaluate``), and, unless ``--no-outputs``, the
+files the workflow writes per case (``case.write_case_files``: static.vtu, peaks.vtu, a VTU frame every
+``export_every_n_steps``, series.pvd, model.inp) into a temporary directory. Each size runs in a fresh
+interpreter so that its peak memory (max RSS) is its own. The load is a fall-like GRF (sine², 2400 N,
 peak at 73 ms, window 0.145 s as for scenario v1.5_phi15) at the default Δt; the geometry is a hollow bowed
 tube of radius size with E 600–12000 MPa per element (random) for the cost runs and varying smoothly along
-the axis for the convergence run. The mesh (gmsh) is not timed.
+the axis for the convergence run. The mesh (gmsh) is not timed, and is kept in ``benchmarks/out/mesh_cache``
+for later runs (:data:`MESH_CACHE`).
 
 The growth exponent b of time ≈ a·n^b and of peak RSS is a least-squares fit over the sizes run.
 Timings taken while other jobs use the two cores are pessimistic.
@@ -37,12 +38,22 @@ from pathlib import Path
 import numpy as np
 
 from pipeline.config import validate_config
-from pipeline.fe import case, dynamics, export, geometry, loads
+from pipeline.fe import case, dynamics, geometry, loads
 from pipeline.fe import model as fe_model
 
 FE_SCHEMA = "config/schemas/fe.schema.yaml"
+#: the files of one case (:func:`pipeline.fe.case.write_case_files`), in a temporary folder
+CASE_FILES = {
+    "static": "static.vtu",
+    "peaks": "peaks.vtu",
+    "series": "series.pvd",
+    "frames": "frames",
+    "inp": "model.inp",
+}
 #: gmsh size (mm) that gives about this many tets on the default tube (15.7k, 52k, 206k measured)
 SIZE_FOR_TETS = {15_000: 3.25, 20_000: 2.8, 50_000: 2.16, 200_000: 1.3}
+#: meshes of earlier runs (not timed either way); ``FE_BENCH_MESH_CACHE`` overrides the folder
+MESH_CACHE = Path(os.environ.get("FE_BENCH_MESH_CACHE", Path(__file__).parent / "out" / "mesh_cache"))
 
 
 def fall_like_grf(dt_s: float) -> loads.LoadHistory:
@@ -51,9 +62,26 @@ def fall_like_grf(dt_s: float) -> loads.LoadHistory:
     return loads.load_history(t_s, force_N, dt_s, 0.2)
 
 
+def cached_tube(size_mm: float) -> tuple[np.ndarray, np.ndarray, dict]:
+    """:func:`pipeline.fe.geometry.curved_tube` at ``size_mm``, kept in :data:`MESH_CACHE` (gmsh: minutes at 1.3 mm).
+
+    The mesh is a function of the size alone (gmsh's seed and one thread are fixed), so a cached copy is the
+    mesh gmsh would make; delete the folder to remesh.
+    """
+    path = MESH_CACHE / f"curved_tube_{size_mm:g}mm.npz"
+    if path.exists():
+        with np.load(path) as stored:
+            return stored["points"], stored["tets"], json.loads(str(stored["axes"]))
+    points, tets, axes = geometry.curved_tube(size_mm=size_mm)
+    MESH_CACHE.mkdir(parents=True, exist_ok=True)
+    np.savez(path.with_suffix(".tmp.npz"), points=points, tets=tets, axes=json.dumps(axes))
+    path.with_suffix(".tmp.npz").replace(path)
+    return points, tets, axes
+
+
 def tube_arrays(size_mm: float, smooth: bool = False) -> dict:
     """Arrays of :func:`pipeline.fe.model.build_model` for the default bowed tube (E random or smooth)."""
-    points, tets, axes = geometry.curved_tube(size_mm=size_mm)
+    points, tets, axes = cached_tube(size_mm)
     rng = np.random.default_rng(0)
     n = len(tets)
     E_MPa = geometry.axial_modulus_MPa(points, tets, axes["length_mm"]) if smooth else rng.uniform(600.0, 12000.0, n)
@@ -79,40 +107,9 @@ def tube(size_mm: float, phi_arm_deg: float, settings: dict, smooth: bool = Fals
 
 
 def write_case_outputs(model, u_unit, response, summary, strains, history, settings, directory: Path) -> None:
-    """The files :func:`pipeline.fe.case.run_case` writes after ``evaluate``, with the same calls."""
-    points, tets = model.basis.mesh.p.T, model.basis.mesh.t.T
-    static_u = summary["peak_grf_N"] * u_unit
-    vertices = model.basis.mesh.nvertices
-    export.write_vtu(
-        directory / "static.vtu",
-        points,
-        tets,
-        {"displacement_mm": model.nodal(static_u)[:vertices]},
-        case.element_fields((model.strain_op @ static_u).reshape(-1, 6), model),
-    )
-    peak = summary["von_mises"]
-    step = peak["step"] if peak["robust_step"] is None else peak["robust_step"]
-    export.write_vtu(
-        directory / "peaks.vtu",
-        points,
-        tets,
-        {"displacement_mm": model.nodal(response.displacement_mm(step))[:vertices]},
-        case.element_fields(strains[:, step], model),
-    )
-    frames = []
-    (directory / "frames").mkdir()
-    for k in range(0, response.t_s.size, settings["export_every_n_steps"]):
-        name = f"frames/step_{k:05d}.vtu"
-        export.write_vtu(
-            directory / name,
-            points,
-            tets,
-            {"displacement_mm": model.nodal(response.displacement_mm(k))[:vertices]},
-            case.element_fields(strains[:, k], model),
-        )
-        frames.append((float(response.t_s[k]), name))
-    export.write_pvd(directory / "series.pvd", frames)
-    export.write_fe_model_inp(directory / "model.inp", model, history, output_every=settings["export_every_n_steps"])
+    """The files the workflow writes per case after ``evaluate`` (:func:`pipeline.fe.case.write_case_files`)."""
+    files = {key: directory / name for key, name in CASE_FILES.items()}
+    case.write_case_files(model, u_unit, response, summary, strains, history, settings, files)
 
 
 def one_size(n_tets: int, element_order: int, method: str, outputs: bool) -> dict:
