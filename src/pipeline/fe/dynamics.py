@@ -100,7 +100,7 @@ class Response:
         ``[:, a:b]`` compute only those steps, ``np.asarray`` the whole history,
         :func:`~pipeline.fe.strain_stress.equivalent_strain` works through it in blocks.
         """
-        return StrainHistory(strain_op @ self.vectors, self.coeffs)
+        return StrainHistory(RowSplit(strain_op) @ self.vectors, self.coeffs)
 
 
 def _expand(model: FEModel, u_free: np.ndarray) -> np.ndarray:
@@ -158,13 +158,13 @@ class _TwoLevelSystem:
         mesh = model.basis.mesh
         constrained = np.zeros(model.basis.N, dtype=bool)
         constrained[model.fixed] = True
-        vertex_basis = elasticity.vector_basis(mesh, 4)
         coarse_free = model.free[model.free < 3 * mesh.nvertices]  # vertex DOFs are numbered alike on both levels
         prolongation = sp.csc_matrix(elasticity.vertex_prolongation(model.basis))[:, coarse_free]
-        self.coarse_M = _submatrix(elasticity.mass_matrix(vertex_basis, model.density_t_mm3), coarse_free)
-        coarse_K = _submatrix(elasticity.stiffness_matrix(vertex_basis, model.E_MPa, model.nu), coarse_free)
         node_order = spatial_order(model.basis.doflocs[:, ::3].T)
-        self.solver = TwoLevelSolver(model.K, constrained, prolongation, coarse_K, node_order)
+        # coarse level: the Galerkin products Pᵀ K P and Pᵀ M P on the 4-node space (no 4-node assembly)
+        self.solver = TwoLevelSolver(model.K, constrained, prolongation, node_order=node_order)
+        coarse_K = self.solver.coarse_matrix
+        self.coarse_M = self.solver.galerkin(model.M)
         self.M = RowSplit(model.M)
         log.info("two-level solver: %d DOFs, %d coarse (4-node) DOFs", model.basis.N, coarse_K.shape[0])
 

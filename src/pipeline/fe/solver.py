@@ -175,8 +175,10 @@ class TwoLevelSolver:
         Fixed DOFs.
     prolongation : scipy.sparse matrix, shape (n, n_coarse)
         Coarse → fine interpolation onto the unconstrained coarse DOFs.
-    coarse_matrix : scipy.sparse matrix, shape (n_coarse, n_coarse)
-        SPD coarse matrix (the 4-node stiffness restricted to its unconstrained DOFs).
+    coarse_matrix : scipy.sparse matrix, shape (n_coarse, n_coarse), optional
+        SPD coarse matrix; default the Galerkin product Pᵀ (Π K Π) P with the prolongation P zero at the
+        constrained DOFs (for the 4-node space of a 10-node mesh, the 4-node stiffness except near the
+        constrained DOFs).
     node_order : ndarray of int, shape (n / 3,), optional
         The nodes in the order the smoother numbers them (e.g. :func:`spatial_order` of their positions).
     """
@@ -186,7 +188,7 @@ class TwoLevelSolver:
         matrix: sp.spmatrix,
         constrained: np.ndarray,
         prolongation: sp.spmatrix,
-        coarse_matrix: sp.spmatrix,
+        coarse_matrix: sp.spmatrix | None = None,
         node_order: np.ndarray | None = None,
     ):
         self.matrix = RowSplit(matrix)
@@ -207,7 +209,7 @@ class TwoLevelSolver:
         self.restriction = prolongation.T.tocsr()
         self.prolongation32 = prolongation[self.order].astype(np.float32)
         self.restriction32 = self.prolongation32.T.tocsr()
-        self.coarse_matrix = sp.csr_matrix(coarse_matrix)
+        self.coarse_matrix = self.galerkin(K) if coarse_matrix is None else sp.csr_matrix(coarse_matrix)
         self.coarse_solve = factorize(self.coarse_matrix)
         #: 3 × 3 nodal diagonal blocks' inverses in the smoother's numbering
         self.block_inverse = nodal_block_inverse(K, self.constrained)[node_order]
@@ -224,6 +226,12 @@ class TwoLevelSolver:
     @property
     def shape(self) -> tuple[int, int]:
         return self.matrix.shape
+
+    def galerkin(self, matrix: sp.spmatrix) -> sp.csr_matrix:
+        """Pᵀ A P: a fine-level matrix on the coarse space (zero rows and columns of A at constrained DOFs do not
+        enter). The 4-node stiffness and mass of a 10-node mesh are Pᵀ K P and Pᵀ M P exactly (to 1e-15),
+        at a third of the cost of assembling them."""
+        return sp.csr_matrix(self.restriction @ sp.csr_matrix(matrix @ self.prolongation))
 
     def mask(self, X: np.ndarray) -> np.ndarray:
         """``X`` with its constrained rows zeroed (in place)."""
@@ -273,21 +281,35 @@ class TwoLevelSolver:
         return self.jacobi_matrix @ R
 
     def _chebyshev(self, R: np.ndarray, X: np.ndarray | None) -> np.ndarray:
-        """``CHEBYSHEV_DEGREE`` Chebyshev steps for K X = R on [λmax/30, λmax] of D⁻¹K (single precision)."""
+        """``CHEBYSHEV_DEGREE`` Chebyshev steps for K X = R on [λmax/30, λmax] of D⁻¹K (single precision).
+
+        ``X`` (if given) is updated in place; the temporaries are updated in place too (on a block of 16
+        vectors each whole-array operation moves 60 MB at 206k elements).
+        """
         upper = self.lambda_max
         lower = upper / CHEBYSHEV_RATIO
         theta, delta = 0.5 * (upper + lower), 0.5 * (upper - lower)
         sigma = theta / delta
         rho = 1.0 / sigma
-        residual = R if X is None else R - self._smoother_product(X)
+        if X is None:
+            residual = R.copy()
+        else:
+            residual = self._smoother_product(X)
+            np.subtract(R, residual, out=residual)
         step = self.jacobi(residual)
         step *= np.float32(1.0 / theta)
-        X = step.copy() if X is None else X + step
+        if X is None:
+            X = step.copy()
+        else:
+            X += step
         for _ in range(CHEBYSHEV_DEGREE - 1):
-            residual = residual - self._smoother_product(step)
+            residual -= self._smoother_product(step)
             rho_next = 1.0 / (2.0 * sigma - rho)
             step *= np.float32(rho_next * rho)
-            step += np.float32(2.0 * rho_next / delta) * self.jacobi(residual)
+            correction = self.jacobi(residual)
+            correction *= np.float32(2.0 * rho_next / delta)
+            step += correction
+            del correction
             rho = rho_next
             X += step
         return X
@@ -300,7 +322,10 @@ class TwoLevelSolver:
         """
         R32 = R.astype(np.float32)[self.order]
         X = self._chebyshev(R32, None)
-        coarse = self.coarse_solve((self.restriction32 @ (R32 - self._smoother_product(X))).astype(float))
+        residual = self._smoother_product(X)
+        np.subtract(R32, residual, out=residual)
+        coarse = self.coarse_solve((self.restriction32 @ residual).astype(float))
+        del residual
         X += self.prolongation32 @ coarse.astype(np.float32)
         return self._chebyshev(R32, X)[self.inverse_order].astype(float)
 
