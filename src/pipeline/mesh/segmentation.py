@@ -1035,7 +1035,7 @@ def stability_check(hu, affine, settings: dict, seg: Segmentation) -> dict:
     delta = float(settings.get("stability_delta_hu") or 0.0)
     voxel_mm3 = voxel_volume_mm3(affine)
     length = mask_length_mm(seg.mask, affine)
-    volume = float(seg.mask.sum() * voxel_mm3)
+    volume = float(np.count_nonzero(seg.mask) * voxel_mm3)
     result = {"length_mm": round(length, 2), "volume_mm3": round(volume, 1), "references": [], "jump": False}
     if delta <= 0:
         return result
@@ -1063,7 +1063,7 @@ def stability_check(hu, affine, settings: dict, seg: Segmentation) -> dict:
         neighbour = target_mask(
             hu, affine, other, int(np.argmax(overlap)), {**settings, **change}, other_info.get("soft_tissue_hu")
         )
-        n_length, n_volume = mask_length_mm(neighbour, affine), float(neighbour.sum() * voxel_mm3)
+        n_length, n_volume = mask_length_mm(neighbour, affine), float(np.count_nonzero(neighbour) * voxel_mm3)
         entry.update(length_mm=round(n_length, 2), volume_mm3=round(n_volume, 1))
         result["references"].append(entry)
         if abs(n_length - length) > 5.0 or abs(n_volume / max(volume, 1e-9) - 1.0) > 0.10:
@@ -1074,8 +1074,13 @@ def stability_check(hu, affine, settings: dict, seg: Segmentation) -> dict:
 def dice(a: np.ndarray, b: np.ndarray) -> float:
     """Dice coefficient 2|A∩B| / (|A| + |B|) of two boolean masks."""
     a, b = np.asarray(a, bool), np.asarray(b, bool)
-    total = a.sum() + b.sum()
-    return float(2.0 * np.logical_and(a, b).sum() / total) if total else 1.0
+    total = np.count_nonzero(a) + np.count_nonzero(b)
+    if not total:
+        return 1.0
+    # the overlap within the first mask's box: on a 512² × 300 CT a whole-volume `a & b` of two masks stored
+    # in different orders (NRRD truth, C-order mask) took seconds
+    box = bounding_box(a, margin=0) if a.any() else (slice(0, 0),) * a.ndim
+    return float(2.0 * np.count_nonzero(a[box] & b[box]) / total)
 
 
 def segmentation_report(seg: Segmentation, affine: np.ndarray, settings: dict, truth: np.ndarray | None) -> dict:
@@ -1087,7 +1092,7 @@ def segmentation_report(seg: Segmentation, affine: np.ndarray, settings: dict, t
     volume error (segmented / true − 1) and the length error (mm).
     """
     voxel_mm3 = voxel_volume_mm3(affine)
-    voxels = int(seg.mask.sum())
+    voxels = int(np.count_nonzero(seg.mask))
     report = {
         "voxels": voxels,
         "volume_mm3": voxels * voxel_mm3,
@@ -1099,7 +1104,7 @@ def segmentation_report(seg: Segmentation, affine: np.ndarray, settings: dict, t
     }
     if truth is not None:
         truth = np.asarray(truth, bool)
-        true_voxels = int(truth.sum())
+        true_voxels = int(np.count_nonzero(truth))
         report["dice"] = dice(seg.mask, truth)
         report["volume_error"] = voxels / true_voxels - 1.0 if true_voxels else None
         if true_voxels:

@@ -97,14 +97,15 @@ def end_checks(
     spacing = voxel_spacing_mm(affine)
     bin_mm = float(spacing.max())
     slice_dir = affine[:3, 2] / np.linalg.norm(affine[:3, 2])
-    others = np.zeros(mask.shape, bool) if labels is None else (labels > 0) & ~mask
     ends = []
     for sign, tip in ((-1, area[:2]), (1, area[-2:])):
         s_end = s_mm[0] - 0.5 * bin_mm if sign < 0 else s_mm[-1] + 0.5 * bin_mm
         # the voxels of the last bin: the end cap, and the CT within beyond_mm past it
         ball = int(np.ceil((beyond_mm + bin_mm) / spacing.min()))
         cap_box = _cap_box(mask, affine, centroid, axis, s_end, sign, bin_mm, ball)
-        sub_mask, sub_hu, sub_others = mask[cap_box], hu[cap_box], others[cap_box]
+        sub_mask, sub_hu = mask[cap_box], hu[cap_box]
+        # other bones only within the cap's box (on a whole 512² × 300 CT this comparison alone took a second)
+        sub_others = np.zeros(sub_mask.shape, bool) if labels is None else (labels[cap_box] > 0) & ~sub_mask
         origin = affine @ np.array([b.start for b in cap_box] + [1.0])
         pts = np.indices(sub_mask.shape).reshape(3, -1).T @ affine[:3, :3].T + origin[:3]
         s = ((pts - centroid) @ axis).reshape(sub_mask.shape)
