@@ -459,7 +459,7 @@ def whole_bone_labels(
     depth = ndi.distance_transform_edt(np.pad(solid, 1), sampling=spacing)[1:-1, 1:-1, 1:-1]
     # Two end plates facing each other across a joint thinner than the blur merge into one bright sheet with no
     # valley (no top-hat): a bone's interior is not such a sheet either (white top-hat over a box of half-width
-    # local_max_mm; separable, a third of the ball's cost), so the markers of neighbouring bones do not join
+    # local_max_mm; separable, half the ball's cost), so the markers of neighbouring bones do not join
     # through it.
     sheet = hs - ndi.grey_opening(hs, size=ball_footprint(local_max_mm, spacing).shape)
     interior = solid & (hs < interior_hu) & (tophat < gap_hu) & (sheet < gap_hu) & (depth > interior_depth_mm)
