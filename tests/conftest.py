@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 from functools import cache
 
 import numpy as np
@@ -14,6 +15,19 @@ from pipeline.fe import geometry
 from pipeline.fe.model import build_model
 from pipeline.mesh.surface import bone_surface
 from pipeline.mesh.tetmesh import tetrahedralize
+
+
+@pytest.fixture(scope="session", autouse=True)
+def no_slurm_probe_in_local_runs():
+    """Every ``snakemake`` process imports the installed Slurm executor plugin, which runs ``scontrol show config``
+    at import (to word a help text). With slurm-wlm installed but no controller running (on this machine before
+    and after tests/test_slurm_e2e.py), that call waits ~9 s for its timeout: in every dry run and every local run
+    of the tests, none of which uses Slurm. An empty SLURM_CONF makes scontrol fail at once. test_slurm_e2e.py
+    gives sbatch, squeue and its Slurm run the machine's configuration back (workflow_utils.slurm_env).
+    """
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setenv("SLURM_CONF", os.devnull)
+        yield
 
 
 @cache

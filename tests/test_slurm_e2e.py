@@ -19,7 +19,7 @@ from pathlib import Path
 
 import pytest
 from test_workflow_e2e import REDUCED, csv_files
-from workflow_utils import REPO, make_workdir, run_snakemake
+from workflow_utils import REPO, make_workdir, run_snakemake, slurm_env
 
 pytestmark = pytest.mark.e2e
 
@@ -39,7 +39,7 @@ SINGLE_NODE_OVERRIDES = [
 
 
 def _slurm(*args: str) -> str:
-    return subprocess.run(args, capture_output=True, text=True, check=True, timeout=30).stdout
+    return subprocess.run(args, capture_output=True, text=True, check=True, timeout=30, env=slurm_env()).stdout
 
 
 @pytest.fixture(scope="module")
@@ -52,15 +52,15 @@ def slurm_cluster():
         pytest.fail(
             f"Slurm is not installed ({', '.join(missing)} missing): ./install.sh apt-installs slurm-wlm, munge"
         )
-    was_up = subprocess.run([str(SCRIPT), "status"], capture_output=True).returncode == 0
-    proc = subprocess.run([str(SCRIPT), "start"], capture_output=True, text=True, timeout=120)
+    was_up = subprocess.run([str(SCRIPT), "status"], capture_output=True, env=slurm_env()).returncode == 0
+    proc = subprocess.run([str(SCRIPT), "start"], capture_output=True, text=True, timeout=120, env=slurm_env())
     if proc.returncode != 0:
         pytest.fail(f"could not start the one-node Slurm cluster:\n{proc.stdout}\n{proc.stderr}")
     config = _slurm("scontrol", "show", "config")
     jobcomp = re.search(r"^JobCompLoc\s*=\s*(\S+)", config, re.MULTILINE).group(1)
     yield {"node": _slurm("sinfo", "-h", "-o", "%N").strip(), "jobcomp_log": Path(jobcomp)}
     if not was_up:
-        subprocess.run([str(SCRIPT), "stop"], capture_output=True, timeout=60)
+        subprocess.run([str(SCRIPT), "stop"], capture_output=True, timeout=60, env=slurm_env())
 
 
 @pytest.fixture(scope="module")
@@ -79,7 +79,9 @@ def runs(slurm_cluster, tmp_path_factory):
         env={**os.environ, "PYTHONHASHSEED": "0"},
     )
     try:
-        proc = run_snakemake(on_slurm, "--workflow-profile", "profiles/slurm", *SINGLE_NODE_OVERRIDES, timeout=600)
+        proc = run_snakemake(
+            on_slurm, "--workflow-profile", "profiles/slurm", *SINGLE_NODE_OVERRIDES, timeout=600, env=slurm_env()
+        )
     finally:
         local_out, _ = local_proc.communicate(timeout=600)
     assert local_proc.returncode == 0, local_out[-4000:]

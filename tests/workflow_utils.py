@@ -13,6 +13,18 @@ import yaml
 REPO = Path(__file__).resolve().parents[1]
 COPIED = ["Snakefile", "config", "workflow", "profiles"]
 
+# The machine's own Slurm configuration as the session found it (None: scontrol's default, /etc/slurm/slurm.conf).
+# conftest.py points SLURM_CONF at an empty file for the tests' local Snakemake runs; slurm_env() gives it back.
+MACHINE_SLURM_CONF = os.environ.get("SLURM_CONF")
+
+
+def slurm_env() -> dict[str, str]:
+    """This process's environment with the machine's Slurm configuration (for sbatch, squeue, the Slurm run)."""
+    env = {k: v for k, v in os.environ.items() if k != "SLURM_CONF"}
+    if MACHINE_SLURM_CONF is not None:
+        env["SLURM_CONF"] = MACHINE_SLURM_CONF
+    return env
+
 
 def deep_update(base: dict, overrides: dict) -> dict:
     """Recursively merge ``overrides`` into ``base`` (in place) and return it."""
@@ -45,11 +57,13 @@ def make_workdir(tmp_path: Path, overrides: dict | None = None, replace: dict | 
     return work
 
 
-def run_snakemake(work: Path, *args: str, check: bool = True, timeout: float = 900) -> subprocess.CompletedProcess:
+def run_snakemake(
+    work: Path, *args: str, check: bool = True, timeout: float = 900, env: dict | None = None
+) -> subprocess.CompletedProcess:
     """Run ``snakemake`` (from this interpreter's environment) in ``work``."""
     exe = Path(sys.executable).with_name("snakemake")
     cmd = [str(exe), "--cores", "2", "--nolock", *args]
-    env = {**os.environ, "PYTHONHASHSEED": "0"}
+    env = {**(os.environ if env is None else env), "PYTHONHASHSEED": "0"}
     proc = subprocess.run(cmd, cwd=work, capture_output=True, text=True, timeout=timeout, env=env)
     if check and proc.returncode != 0:
         raise AssertionError(f"snakemake {' '.join(args)} failed:\n{proc.stdout[-4000:]}\n{proc.stderr[-4000:]}")
