@@ -1,4 +1,5 @@
-"""Fixtures shared by the tests: the phantom and its mesh-stage products, built once per session."""
+"""Fixtures shared by the tests: the phantom and its mesh-stage products, built once per session; the reduced
+whole-workflow run."""
 
 from __future__ import annotations
 
@@ -8,6 +9,7 @@ from functools import cache
 import numpy as np
 import pytest
 from mesh_helpers import segment
+from workflow_utils import REDUCED, BackgroundRun, make_workdir
 
 from pipeline.config import validate_config
 from pipeline.ct.phantom import forearm_phantom
@@ -28,6 +30,22 @@ def no_slurm_probe_in_local_runs():
     with pytest.MonkeyPatch.context() as mp:
         mp.setenv("SLURM_CONF", os.devnull)
         yield
+
+
+@pytest.fixture(scope="session")
+def reduced_run_started(tmp_path_factory):
+    """The whole workflow (``rule all``) on workflow_utils.REDUCED, started in the background: a test that has
+    something else to do meanwhile (test_slurm_e2e.py) asks for this, then for ``reduced_run``."""
+    run = BackgroundRun(make_workdir(tmp_path_factory.mktemp("reduced"), REDUCED))
+    yield run
+    run.stop()
+
+
+@pytest.fixture(scope="session")
+def reduced_run(reduced_run_started):
+    """The working directory of one clean run of the whole workflow on REDUCED, shared (read-only) by
+    test_workflow_e2e.py, test_slurm_e2e.py (the local reference) and test_viewer_browser.py (the page)."""
+    return reduced_run_started.result()
 
 
 @cache

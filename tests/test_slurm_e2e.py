@@ -5,7 +5,8 @@ machine (Debian slurm-wlm + munge, installed by ``install.sh``; needs root). The
 config then runs with ``snakemake --workflow-profile profiles/slurm`` and
 snakemake-executor-plugin-slurm, i.e. every job is an ``sbatch`` submission. The test checks that
 Slurm itself ran every job (squeue, the job-completion log and the per-job Slurm logs), and that the
-results are byte-identical to a local run of the same config.
+results are byte-identical to a local run of the same config (conftest.py's ``reduced_run``, which
+test_workflow_e2e.py checks too; started in the background beside the Slurm run if no test ran it yet).
 """
 
 from __future__ import annotations
@@ -14,12 +15,11 @@ import os
 import re
 import shutil
 import subprocess
-import sys
 from pathlib import Path
 
 import pytest
-from test_workflow_e2e import REDUCED, csv_files
-from workflow_utils import REPO, make_workdir, run_snakemake, slurm_env
+from test_workflow_e2e import csv_files
+from workflow_utils import REDUCED, REPO, make_workdir, run_snakemake, slurm_env
 
 pytestmark = pytest.mark.e2e
 
@@ -64,27 +64,14 @@ def slurm_cluster():
 
 
 @pytest.fixture(scope="module")
-def runs(slurm_cluster, tmp_path_factory):
-    """The reduced config run through Slurm and, at the same time, locally (the reference)."""
-    local = make_workdir(tmp_path_factory.mktemp("local"), REDUCED)
+def runs(reduced_run_started, slurm_cluster, tmp_path_factory):
+    """The reduced config run through Slurm and locally (the reference: the session's clean run, which, if not
+    done yet, runs meanwhile and mostly fills the gaps while Slurm jobs start and are polled)."""
     on_slurm = make_workdir(tmp_path_factory.mktemp("slurm"), REDUCED)
-    exe = Path(sys.executable).with_name("snakemake")
-    # the local run mostly fills the gaps while Slurm jobs start and are polled
-    local_proc = subprocess.Popen(
-        [str(exe), "--cores", "2", "--nolock"],
-        cwd=local,
-        stdout=subprocess.PIPE,
-        stderr=subprocess.STDOUT,
-        text=True,
-        env={**os.environ, "PYTHONHASHSEED": "0"},
+    proc = run_snakemake(
+        on_slurm, "--workflow-profile", "profiles/slurm", *SINGLE_NODE_OVERRIDES, timeout=600, env=slurm_env()
     )
-    try:
-        proc = run_snakemake(
-            on_slurm, "--workflow-profile", "profiles/slurm", *SINGLE_NODE_OVERRIDES, timeout=600, env=slurm_env()
-        )
-    finally:
-        local_out, _ = local_proc.communicate(timeout=600)
-    assert local_proc.returncode == 0, local_out[-4000:]
+    local = reduced_run_started.result()
     return {"local": local, "slurm": on_slurm, "log": proc.stdout + proc.stderr, **slurm_cluster}
 
 

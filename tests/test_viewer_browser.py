@@ -1,14 +1,14 @@
 """The viewer page of a real workflow run in a real headless browser (Debian chromium, software WebGL).
 
-The workflow runs once on a reduced config up to ``results/phantom/viewer.html``; the page is then opened
-from ``file://`` by Chromium through playwright. ``VIEWER_HTML=<page>`` tests an existing page instead
+The page is that of the session's clean run of the whole workflow on the reduced config (conftest.py's
+``reduced_run``, which test_workflow_e2e.py checks too); it is opened from ``file://`` by Chromium through
+playwright. ``VIEWER_HTML=<page>`` tests an existing page instead
 (e.g. ``results/phantom/viewer.html`` of the default run) and ``VIEWER_SCREENSHOT=<png>`` keeps the
 full-page screenshot (the README's ``docs/images/viewer.png`` is made so).
 """
 
 from __future__ import annotations
 
-import copy
 import io
 import os
 import shutil
@@ -18,8 +18,6 @@ from pathlib import Path
 import matplotlib.image
 import numpy as np
 import pytest
-import yaml
-from workflow_utils import REPO, make_workdir, run_snakemake
 
 pytestmark = pytest.mark.e2e
 
@@ -37,12 +35,6 @@ CHROMIUM_ARGS = [
     "--use-angle=swiftshader",
     "--enable-unsafe-swiftshader",
 ]
-REDUCED = {
-    "fall": {"grid": {"v0_m_s": [1.5], "phi_arm_deg": [0, 15]}, "custom_scenarios": {}},
-    "surface": {"target_triangles": 1500},
-    "mesh": {"target_elements": 3000},
-    "fe": {"phi_arm_deg": [0, 30], "dt_s": 0.002},
-}
 PAGE = "results/phantom/viewer.html"
 MAX_PAGE_BYTES = 20_000_000
 BACKGROUND = np.array([0xF4, 0xF5, 0xF7]) / 255.0
@@ -63,20 +55,12 @@ def _need_browser():
 
 
 @pytest.fixture(scope="module")
-def page_path(tmp_path_factory) -> Path:
+def page_path(request) -> Path:
     _need_browser()
     given = os.environ.get("VIEWER_HTML")
     if given:
         return Path(given).resolve()
-    overrides = copy.deepcopy(REDUCED)
-    fe_schema = yaml.safe_load((REPO / "config/schemas/fe.schema.yaml").read_text())["properties"]
-    if "load_protocols" in fe_schema:  # one load protocol keeps the run short
-        overrides["fe"]["load_protocols"] = fe_schema["load_protocols"]["default"][:1]
-    work = make_workdir(
-        tmp_path_factory.mktemp("viewer_wf"), overrides, replace={"datasets": {"phantom": {"phantom": {"seed": 0}}}}
-    )
-    run_snakemake(work, PAGE)
-    return work / PAGE
+    return request.getfixturevalue("reduced_run") / PAGE
 
 
 @pytest.fixture(scope="module")

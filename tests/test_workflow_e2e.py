@@ -1,8 +1,8 @@
 """The whole workflow, as a user runs it, on a reduced config.
 
-One clean run, then a second run that is killed during the FE stage and resumed
-with ``--rerun-incomplete``: every CSV of the two must be byte-identical, every
-declared output must exist, and the stages must agree with each other.
+One clean run (conftest.py's ``reduced_run``, shared with test_slurm_e2e.py and test_viewer_browser.py), then
+a second run that is killed during the FE stage and resumed with ``--rerun-incomplete``: every CSV of the two
+must be byte-identical, every declared output must exist, and the stages must agree with each other.
 """
 
 from __future__ import annotations
@@ -11,23 +11,15 @@ import json
 import os
 import signal
 import subprocess
-import sys
 import time
 from pathlib import Path
 
 import pandas as pd
 import pytest
 from test_deid import files_containing, identifying_values
-from workflow_utils import make_workdir, run_snakemake
+from workflow_utils import REDUCED, SNAKEMAKE, make_workdir, run_snakemake
 
 pytestmark = pytest.mark.e2e
-
-REDUCED = {
-    "fall": {"grid": {"v0_m_s": [1.5], "phi_arm_deg": [0, 15]}, "custom_scenarios": {}},
-    "surface": {"target_triangles": 1500},
-    "mesh": {"target_elements": 3000},
-    "fe": {"phi_arm_deg": [0, 30]},
-}
 
 
 def csv_files(work: Path) -> dict[str, bytes]:
@@ -42,19 +34,16 @@ def declared_outputs(work: Path) -> list[Path]:
 
 
 @pytest.fixture(scope="module")
-def clean_run(tmp_path_factory):
-    work = make_workdir(tmp_path_factory.mktemp("clean"), REDUCED)
-    run_snakemake(work)
-    return work
+def clean_run(reduced_run):
+    return reduced_run
 
 
 @pytest.fixture(scope="module")
 def interrupted_run(tmp_path_factory):
     """A run killed (SIGKILL, no clean-up) while an FE job is running, then resumed."""
     work = make_workdir(tmp_path_factory.mktemp("interrupted"), REDUCED)
-    exe = Path(sys.executable).with_name("snakemake")
     proc = subprocess.Popen(
-        [str(exe), "--cores", "2"],
+        [str(SNAKEMAKE), "--cores", "2"],
         cwd=work,
         start_new_session=True,
         stdout=subprocess.DEVNULL,

@@ -12,6 +12,16 @@ import yaml
 
 REPO = Path(__file__).resolve().parents[1]
 COPIED = ["Snakefile", "config", "workflow", "profiles"]
+SNAKEMAKE = Path(sys.executable).with_name("snakemake")
+
+# The reduced config of the whole-workflow runs: test_workflow_e2e.py (a clean and an interrupted run),
+# test_slurm_e2e.py (a run through Slurm, compared with the clean one) and test_viewer_browser.py (its page).
+REDUCED = {
+    "fall": {"grid": {"v0_m_s": [1.5], "phi_arm_deg": [0, 15]}, "custom_scenarios": {}},
+    "surface": {"target_triangles": 1500},
+    "mesh": {"target_elements": 3000},
+    "fe": {"phi_arm_deg": [0, 30]},
+}
 
 # The machine's own Slurm configuration as the session found it (None: scontrol's default, /etc/slurm/slurm.conf).
 # conftest.py points SLURM_CONF at an empty file for the tests' local Snakemake runs; slurm_env() gives it back.
@@ -57,14 +67,44 @@ def make_workdir(tmp_path: Path, overrides: dict | None = None, replace: dict | 
     return work
 
 
+def snakemake_command(*args: str) -> list[str]:
+    return [str(SNAKEMAKE), "--cores", "2", "--nolock", *args]
+
+
 def run_snakemake(
     work: Path, *args: str, check: bool = True, timeout: float = 900, env: dict | None = None
 ) -> subprocess.CompletedProcess:
     """Run ``snakemake`` (from this interpreter's environment) in ``work``."""
-    exe = Path(sys.executable).with_name("snakemake")
-    cmd = [str(exe), "--cores", "2", "--nolock", *args]
     env = {**(os.environ if env is None else env), "PYTHONHASHSEED": "0"}
-    proc = subprocess.run(cmd, cwd=work, capture_output=True, text=True, timeout=timeout, env=env)
+    proc = subprocess.run(snakemake_command(*args), cwd=work, capture_output=True, text=True, timeout=timeout, env=env)
     if check and proc.returncode != 0:
         raise AssertionError(f"snakemake {' '.join(args)} failed:\n{proc.stdout[-4000:]}\n{proc.stderr[-4000:]}")
     return proc
+
+
+class BackgroundRun:
+    """``snakemake`` started in ``work`` without waiting; :meth:`result` waits for it (once) and checks it."""
+
+    def __init__(self, work: Path, *args: str, timeout: float = 900):
+        self.work, self.args, self.timeout = work, args, timeout
+        self._log = work.parent / "snakemake.log"
+        with open(self._log, "w") as log:
+            self._proc = subprocess.Popen(
+                snakemake_command(*args),
+                cwd=work,
+                stdout=log,
+                stderr=subprocess.STDOUT,
+                env={**os.environ, "PYTHONHASHSEED": "0"},
+            )
+
+    def result(self) -> Path:
+        """The working directory, once the run has finished (AssertionError with its log if it failed)."""
+        returncode = self._proc.wait(timeout=self.timeout)
+        if returncode != 0:
+            raise AssertionError(f"snakemake {' '.join(self.args)} failed:\n{self._log.read_text()[-8000:]}")
+        return self.work
+
+    def stop(self) -> None:
+        if self._proc.poll() is None:
+            self._proc.terminate()
+            self._proc.wait(timeout=60)
