@@ -28,13 +28,12 @@ import json
 import re
 import shlex
 import shutil
-from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import pytest
 import yaml
-from workflow_utils import REPO, deep_update, make_workdir, run_snakemake
+from workflow_utils import REPO, deep_update, make_workdir, run_snakemake, run_snakemake_batch
 
 from pipeline.clean import CASE_FILES, SCENARIO_FILES, stale_outputs
 from pipeline.config import load_schema, validate_config
@@ -223,23 +222,20 @@ def _workdir(root: Path, name: str | None) -> Path:
     return work
 
 
-def _dry_run(work: Path, args: tuple[str, ...]):
-    args = list(args)
-    if not DRY_RUN_FLAGS & set(args):
-        args.append("-n")
-    return run_snakemake(work, *args, check=False, timeout=300)
+def _dry_run_args(args: tuple[str, ...]) -> tuple[str, ...]:
+    return args if DRY_RUN_FLAGS & set(args) else (*args, "-n")
 
 
 @pytest.fixture(scope="module")
 def dry_runs(tmp_path_factory):
-    """Every config example's whole DAG and every command, dry-run two at a time."""
+    """Every config example's whole DAG and every command, dry-run two at a time (from one process that
+    imports Snakemake once: workflow_utils.run_snakemake_batch)."""
     root = tmp_path_factory.mktemp("docs")
     jobs = {("config", name): (name, ()) for name in CONFIGS}
     jobs.update({("command", config, args): (config, args) for (config, args), _ in DRY_RUNS})
     works = {config: _workdir(root, config) for config, _ in jobs.values()}
-    with ThreadPoolExecutor(2) as pool:
-        futures = {key: pool.submit(_dry_run, works[config], args) for key, (config, args) in jobs.items()}
-        return {key: future.result() for key, future in futures.items()}
+    procs = run_snakemake_batch([(works[config], _dry_run_args(args)) for config, args in jobs.values()], timeout=300)
+    return dict(zip(jobs, procs))
 
 
 def _failure(proc) -> str:

@@ -2,10 +2,15 @@
 
 from __future__ import annotations
 
+import importlib
+import json
 import os
 import shutil
+import signal
 import subprocess
 import sys
+import tempfile
+import traceback
 from pathlib import Path
 
 import yaml
@@ -108,3 +113,98 @@ class BackgroundRun:
         if self._proc.poll() is None:
             self._proc.terminate()
             self._proc.wait(timeout=60)
+
+
+# What `snakemake` imports before it reads a Snakefile, and what this workflow's Snakefile imports
+BATCH_PRELOAD = [
+    "snakemake.cli",
+    "pipeline.config",
+    "pipeline.clean",
+    "pipeline.codeversion",
+    "pipeline.ct.dicom_io",
+    "pipeline.ct.volume_io",
+    "pipeline.fall.scenarios",
+    "pipeline.fe.cases",
+    "pipeline.fe.protocols",
+    "pipeline.mesh.segmentation",
+    "pipeline.provenance",
+]
+
+
+def run_snakemake_batch(
+    jobs: list[tuple[Path, tuple[str, ...]]], parallel: int = 2, timeout: float = 300
+) -> list[subprocess.CompletedProcess]:
+    """``run_snakemake(work, *args, check=False)`` for each ``(work, args)``, ``parallel`` at a time, from one
+    process that has imported Snakemake and the workflow's modules once and forks a child per run.
+
+    Each child is what the ``snakemake`` command is (``snakemake.cli.main`` on its arguments, in ``work``, with
+    this environment and PYTHONHASHSEED=0), minus the ~2 s of imports a new interpreter spends before reading
+    the Snakefile. Each run has its own ``timeout`` (the child is killed: return code -14, SIGALRM).
+    """
+    with tempfile.TemporaryDirectory() as tmp:
+        spec = {"parallel": parallel, "timeout": int(timeout), "jobs": []}
+        for i, (work, args) in enumerate(jobs):
+            out, err = Path(tmp) / f"{i}.out", Path(tmp) / f"{i}.err"
+            spec["jobs"].append(
+                {"cwd": str(work), "argv": snakemake_command(*args), "stdout": str(out), "stderr": str(err)}
+            )
+        (Path(tmp) / "spec.json").write_text(json.dumps(spec))
+        env = {**os.environ, "PYTHONHASHSEED": "0"}
+        subprocess.run(
+            [sys.executable, __file__, str(Path(tmp) / "spec.json")],
+            check=True,
+            env=env,
+            timeout=timeout * len(jobs) + 60,
+        )
+        codes = json.loads((Path(tmp) / "codes.json").read_text())
+        return [
+            subprocess.CompletedProcess(
+                job["argv"], code, Path(job["stdout"]).read_text(), Path(job["stderr"]).read_text()
+            )
+            for job, code in zip(spec["jobs"], codes)
+        ]
+
+
+def _batch_main(spec_path: str) -> None:
+    """The process of run_snakemake_batch."""
+    spec = json.loads(Path(spec_path).read_text())
+    sys.path[0] = str(SNAKEMAKE.parent)  # as for the `snakemake` script (not this folder)
+    for module in BATCH_PRELOAD:
+        importlib.import_module(module)
+    from snakemake.cli import main
+    from snakemake.workflow import Workflow
+
+    pending, running, codes = list(enumerate(spec["jobs"])), {}, [None] * len(spec["jobs"])
+    while pending or running:
+        while pending and len(running) < spec["parallel"]:
+            index, job = pending.pop(0)
+            pid = os.fork()
+            if pid == 0:  # the child: `snakemake <argv>` in job["cwd"]
+                code = 1
+                try:
+                    signal.alarm(spec["timeout"])
+                    os.chdir(job["cwd"])
+                    Workflow._rundir = os.getcwd()  # Snakemake notes the directory it was started in at import
+                    for fd, name in ((1, "stdout"), (2, "stderr")):
+                        os.dup2(os.open(job[name], os.O_WRONLY | os.O_CREAT | os.O_TRUNC), fd)
+                    sys.argv = job["argv"]
+                    main(job["argv"][1:])
+                except SystemExit as exit:  # as the interpreter ends on it: sys.exit("message") prints it
+                    if exit.code is None or isinstance(exit.code, int):
+                        code = exit.code or 0
+                    else:
+                        print(exit.code, file=sys.stderr)
+                except BaseException:
+                    traceback.print_exc()
+                finally:
+                    sys.stdout.flush()
+                    sys.stderr.flush()
+                    os._exit(code)
+            running[pid] = index
+        pid, status = os.wait()
+        codes[running.pop(pid)] = os.waitstatus_to_exitcode(status)
+    Path(spec_path).with_name("codes.json").write_text(json.dumps(codes))
+
+
+if __name__ == "__main__":
+    _batch_main(sys.argv[1])
