@@ -42,6 +42,25 @@ def reduced_run_started(tmp_path_factory):
 
 
 @pytest.fixture(scope="session")
+def slurm_run_started(reduced_run_started, tmp_path_factory):
+    """test_slurm_e2e.py's one-node Slurm cluster and its run of REDUCED, in a background thread (a few minutes
+    that are mostly waiting: sbatch, the Snakemake starts inside each job, status polls)."""
+    from test_slurm_e2e import SlurmRun
+
+    run = SlurmRun(make_workdir(tmp_path_factory.mktemp("slurm"), REDUCED))
+    yield run
+    run.stop()
+
+
+@pytest.fixture(scope="session", autouse=True)
+def long_runs_start_first(request, no_slurm_probe_in_local_runs):
+    """When the session selects test_slurm_e2e.py, its Slurm run and the local reference start with the session and
+    run beside the other tests (which leave a core idle most of the time) instead of before the module's tests."""
+    if any(item.path.name == "test_slurm_e2e.py" for item in request.session.items):
+        request.getfixturevalue("slurm_run_started")
+
+
+@pytest.fixture(scope="session")
 def reduced_run(reduced_run_started):
     """The working directory of one clean run of the whole workflow on REDUCED, shared (read-only) by
     test_workflow_e2e.py, test_slurm_e2e.py (the local reference) and test_viewer_browser.py (the page)."""

@@ -6,7 +6,12 @@ config then runs with ``snakemake --workflow-profile profiles/slurm`` and
 snakemake-executor-plugin-slurm, i.e. every job is an ``sbatch`` submission. The test checks that
 Slurm itself ran every job (squeue, the job-completion log and the per-job Slurm logs), and that the
 results are byte-identical to a local run of the same config (conftest.py's ``reduced_run``, which
-test_workflow_e2e.py checks too; started in the background beside the Slurm run if no test ran it yet).
+test_workflow_e2e.py checks too).
+
+The cluster start and the Slurm run (:class:`SlurmRun`) take minutes that are mostly waiting (sbatch,
+the two Snakemake starts inside each job, status polls), so conftest.py starts them in a background
+thread at the beginning of a session that selects this module, beside the local run; the tests here
+wait for both and check them.
 """
 
 from __future__ import annotations
@@ -15,11 +20,12 @@ import os
 import re
 import shutil
 import subprocess
+import threading
 from pathlib import Path
 
 import pytest
 from test_workflow_e2e import csv_files
-from workflow_utils import REDUCED, REPO, make_workdir, run_snakemake, slurm_env
+from workflow_utils import REPO, run_snakemake, slurm_env, snakemake_command
 
 pytestmark = pytest.mark.e2e
 
@@ -38,41 +44,99 @@ SINGLE_NODE_OVERRIDES = [
 ]
 
 
-def _slurm(*args: str) -> str:
-    return subprocess.run(args, capture_output=True, text=True, check=True, timeout=30, env=slurm_env()).stdout
+def _slurm(*args: str, env: dict | None = None) -> str:
+    return subprocess.run(args, capture_output=True, text=True, check=True, timeout=30, env=env or slurm_env()).stdout
+
+
+class SlurmRun:
+    """A running one-node Slurm (stopped by :meth:`stop` if this started it) and the run of ``work``'s config
+    through it, both in a background thread started at construction; :meth:`result` waits and checks."""
+
+    def __init__(self, work: Path, timeout: float = 900):
+        self.work, self.timeout = work, timeout
+        # this session's environment as it is now (tests change os.environ later), with the machine's Slurm config
+        self.env = {**slurm_env(), "PYTHONHASHSEED": "0"}
+        self.failure: str | None = None  # why the test fails (not root, no Slurm, no node)
+        self.error: BaseException | None = None
+        self.cluster: dict | None = None
+        self.proc: subprocess.CompletedProcess | None = None
+        self._stop_cluster = False
+        self._popen: subprocess.Popen | None = None
+        self._lock = threading.Lock()
+        self._stopping = False
+        self._thread = threading.Thread(target=self._run, name="slurm-e2e", daemon=True)
+        self._thread.start()
+
+    def _start_cluster(self) -> str | None:
+        if os.geteuid() != 0:
+            return "the Slurm e2e test must run as root: scripts/slurm-single-node.sh starts munged/slurmctld/slurmd"
+        missing = [exe for exe in ("munged", "slurmctld", "slurmd", "sbatch", "squeue") if shutil.which(exe) is None]
+        if missing:
+            return f"Slurm is not installed ({', '.join(missing)} missing): ./install.sh apt-installs slurm-wlm, munge"
+        was_up = subprocess.run([str(SCRIPT), "status"], capture_output=True, env=self.env).returncode == 0
+        proc = subprocess.run([str(SCRIPT), "start"], capture_output=True, text=True, timeout=120, env=self.env)
+        if proc.returncode != 0:
+            return f"could not start the one-node Slurm cluster:\n{proc.stdout}\n{proc.stderr}"
+        self._stop_cluster = not was_up
+        config = _slurm("scontrol", "show", "config", env=self.env)
+        jobcomp = re.search(r"^JobCompLoc\s*=\s*(\S+)", config, re.MULTILINE).group(1)
+        self.cluster = {"node": _slurm("sinfo", "-h", "-o", "%N", env=self.env).strip(), "jobcomp_log": Path(jobcomp)}
+        return None
+
+    def _run(self) -> None:
+        try:
+            self.failure = self._start_cluster()
+            if self.failure is not None:
+                return
+            args = snakemake_command("--workflow-profile", "profiles/slurm", *SINGLE_NODE_OVERRIDES)
+            with self._lock:
+                if self._stopping:
+                    return
+                self._popen = subprocess.Popen(
+                    args, cwd=self.work, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=self.env
+                )
+            try:
+                stdout, stderr = self._popen.communicate(timeout=self.timeout)
+            except subprocess.TimeoutExpired:
+                self._popen.kill()
+                stdout, stderr = self._popen.communicate()
+                raise AssertionError(
+                    f"the Slurm run took over {self.timeout} s:\n{stdout[-4000:]}\n{stderr[-4000:]}"
+                ) from None
+            self.proc = subprocess.CompletedProcess(args, self._popen.returncode, stdout, stderr)
+        except BaseException as error:  # re-raised in the test by result()
+            self.error = error
+
+    def result(self) -> dict:
+        """{"slurm": the working directory, "log": Snakemake's output, "node", "jobcomp_log"} once the run is done."""
+        self._thread.join(self.timeout + 300)
+        assert not self._thread.is_alive(), "the Slurm run did not finish"
+        if self.failure is not None:
+            pytest.fail(self.failure)
+        if self.error is not None:
+            raise self.error
+        proc = self.proc
+        if proc.returncode != 0:
+            raise AssertionError(
+                f"snakemake {' '.join(proc.args[1:])} failed:\n{proc.stdout[-4000:]}\n{proc.stderr[-4000:]}"
+            )
+        return {"slurm": self.work, "log": proc.stdout + proc.stderr, **self.cluster}
+
+    def stop(self) -> None:
+        """End a run still going (the session stopped early) and stop the cluster if this started it."""
+        with self._lock:
+            self._stopping = True
+            if self._popen is not None and self._popen.poll() is None:
+                self._popen.terminate()  # Snakemake cancels its Slurm jobs
+        self._thread.join(120)
+        if self._stop_cluster:
+            subprocess.run([str(SCRIPT), "stop"], capture_output=True, timeout=60, env=self.env)
 
 
 @pytest.fixture(scope="module")
-def slurm_cluster():
-    """A running one-node Slurm; stopped afterwards if this fixture started it."""
-    if os.geteuid() != 0:
-        pytest.fail("the Slurm e2e test must run as root: scripts/slurm-single-node.sh starts munged/slurmctld/slurmd")
-    missing = [exe for exe in ("munged", "slurmctld", "slurmd", "sbatch", "squeue") if shutil.which(exe) is None]
-    if missing:
-        pytest.fail(
-            f"Slurm is not installed ({', '.join(missing)} missing): ./install.sh apt-installs slurm-wlm, munge"
-        )
-    was_up = subprocess.run([str(SCRIPT), "status"], capture_output=True, env=slurm_env()).returncode == 0
-    proc = subprocess.run([str(SCRIPT), "start"], capture_output=True, text=True, timeout=120, env=slurm_env())
-    if proc.returncode != 0:
-        pytest.fail(f"could not start the one-node Slurm cluster:\n{proc.stdout}\n{proc.stderr}")
-    config = _slurm("scontrol", "show", "config")
-    jobcomp = re.search(r"^JobCompLoc\s*=\s*(\S+)", config, re.MULTILINE).group(1)
-    yield {"node": _slurm("sinfo", "-h", "-o", "%N").strip(), "jobcomp_log": Path(jobcomp)}
-    if not was_up:
-        subprocess.run([str(SCRIPT), "stop"], capture_output=True, timeout=60, env=slurm_env())
-
-
-@pytest.fixture(scope="module")
-def runs(reduced_run_started, slurm_cluster, tmp_path_factory):
-    """The reduced config run through Slurm and locally (the reference: the session's clean run, which, if not
-    done yet, runs meanwhile and mostly fills the gaps while Slurm jobs start and are polled)."""
-    on_slurm = make_workdir(tmp_path_factory.mktemp("slurm"), REDUCED)
-    proc = run_snakemake(
-        on_slurm, "--workflow-profile", "profiles/slurm", *SINGLE_NODE_OVERRIDES, timeout=600, env=slurm_env()
-    )
-    local = reduced_run_started.result()
-    return {"local": local, "slurm": on_slurm, "log": proc.stdout + proc.stderr, **slurm_cluster}
+def runs(slurm_run_started, reduced_run):
+    """The reduced config run through Slurm (conftest.py's ``slurm_run_started``) and locally (the reference)."""
+    return {"local": reduced_run, **slurm_run_started.result()}
 
 
 def _submitted(log: str) -> tuple[str, dict[str, str]]:
