@@ -20,7 +20,8 @@ the axis for the convergence run. The mesh (gmsh) is not timed, and is kept in `
 for later runs (:data:`MESH_CACHE`).
 
 The growth exponent b of time ≈ a·n^b and of peak RSS is a least-squares fit over the sizes run.
-Timings taken while other jobs use the two cores are pessimistic.
+Timings taken while other jobs use the two cores are pessimistic; the CPU time (of both threads) printed beside
+the total shows how much of a slow run was waiting.
 """
 
 from __future__ import annotations
@@ -118,7 +119,7 @@ def one_size(n_tets: int, element_order: int, method: str, outputs: bool) -> dic
     arrays = tube_arrays(SIZE_FOR_TETS[n_tets])
     if method != "auto":
         dynamics.DIRECT_MAX_FREE_DOFS = 0 if method == "iterative" else 10**12
-    start = time.perf_counter()
+    start, cpu_start = time.perf_counter(), time.process_time()
     model = fe_model.build_model(
         **arrays,
         element_order=element_order,
@@ -147,6 +148,7 @@ def one_size(n_tets: int, element_order: int, method: str, outputs: bool) -> dic
         "postprocess_s": evaluated - solved,
         "outputs_s": written - evaluated,
         "total_s": written - start,
+        "cpu_s": time.process_time() - cpu_start,
         "first_frequency_Hz": float(frequencies[0]),
         "robust_von_mises_MPa": summary["von_mises"]["robust_value"],
         "max_von_mises_MPa": summary["von_mises"]["value"],
@@ -217,7 +219,8 @@ def main() -> None:
             f"≈{n:>7d} tets ({args.element_order}-node): {r['tets']} tets, {r['dofs']} DOFs, {r['steps']} steps, "
             f"{r['solver']} | assembly {r['assembly_s']:.1f} s, solve {r['solve_s']:.1f} s ({phases}), "
             f"post-processing {r['postprocess_s']:.1f} s, outputs {r['outputs_s']:.1f} s, "
-            f"total {r['total_s']:.1f} s | peak RSS {r['peak_rss_MB']:.0f} MB | f1 {r['first_frequency_Hz']:.2f} Hz, "
+            f"total {r['total_s']:.1f} s (CPU {r['cpu_s']:.1f} s, both threads) | peak RSS {r['peak_rss_MB']:.0f} MB | "
+            f"f1 {r['first_frequency_Hz']:.2f} Hz, "
             f"robust σvM {r['robust_von_mises_MPa']:.2f} MPa | load average now {os.getloadavg()[0]:.1f}",
             flush=True,
         )
