@@ -196,31 +196,34 @@ class TwoLevelSolver:
         n = K.shape[0]
         self.constrained = np.asarray(constrained, dtype=bool)
         node_order = np.arange(n // 3) if node_order is None else np.asarray(node_order)
-        #: DOF of each row of the smoother's numbering
-        self.order = (3 * node_order[:, None] + np.arange(3)).ravel()
-        self.inverse_order = np.empty_like(self.order)
-        self.inverse_order[self.order] = np.arange(n)
-        self.smoother_matrix = RowSplit(_permuted_float32(K, self.order))
-        self.smoother_constrained = self.constrained[self.order]
         prolongation = sp.csr_matrix(prolongation, copy=True)
         prolongation.data[np.repeat(self.constrained, np.diff(prolongation.indptr))] = 0.0
         prolongation.eliminate_zeros()
         self.prolongation = prolongation
         self.restriction = prolongation.T.tocsr()
-        self.prolongation32 = prolongation[self.order].astype(np.float32)
-        self.restriction32 = self.prolongation32.T.tocsr()
         self.coarse_matrix = self.galerkin(K) if coarse_matrix is None else sp.csr_matrix(coarse_matrix)
-        self.coarse_solve = factorize(self.coarse_matrix)
-        #: 3 × 3 nodal diagonal blocks' inverses in the smoother's numbering
-        self.block_inverse = nodal_block_inverse(K, self.constrained)[node_order]
-        # as a block-diagonal sparse matrix: one C product instead of a batched einsum (3× faster on 16 columns)
-        n_nodes = self.block_inverse.shape[0]
-        self.jacobi_matrix = sp.bsr_matrix(
-            (self.block_inverse.astype(np.float32), np.arange(n_nodes), np.arange(n_nodes + 1)), shape=K.shape
-        ).tocsr()
-        # a few Lanczos steps underestimate λmax (15 steps: 2.88 of 2.91 converged at 250k DOFs); Chebyshev must
-        # not: too small an upper bound cost 25 PCG iterations, a generous margin 1–2
-        self.lambda_max = 1.25 * self._largest_jacobi_eigenvalue()
+        # CHOLMOD releases the GIL: the coarse factorisation (3–4 s at 206k tets) runs beside the rest of the set-up
+        with ThreadPoolExecutor(1) as pool:
+            coarse_factor = pool.submit(factorize, self.coarse_matrix)
+            #: DOF of each row of the smoother's numbering
+            self.order = (3 * node_order[:, None] + np.arange(3)).ravel()
+            self.inverse_order = np.empty_like(self.order)
+            self.inverse_order[self.order] = np.arange(n)
+            self.smoother_matrix = RowSplit(_permuted_float32(K, self.order))
+            self.smoother_constrained = self.constrained[self.order]
+            self.prolongation32 = prolongation[self.order].astype(np.float32)
+            self.restriction32 = self.prolongation32.T.tocsr()
+            #: 3 × 3 nodal diagonal blocks' inverses in the smoother's numbering
+            self.block_inverse = nodal_block_inverse(K, self.constrained)[node_order]
+            # as a block-diagonal sparse matrix: one C product instead of a batched einsum (3× faster on 16 columns)
+            n_nodes = self.block_inverse.shape[0]
+            self.jacobi_matrix = sp.bsr_matrix(
+                (self.block_inverse.astype(np.float32), np.arange(n_nodes), np.arange(n_nodes + 1)), shape=K.shape
+            ).tocsr()
+            # a few Lanczos steps underestimate λmax (15 steps: 2.88 of 2.91 converged at 250k DOFs); Chebyshev
+            # must not: too small an upper bound cost 25 PCG iterations, a generous margin 1–2
+            self.lambda_max = 1.25 * self._largest_jacobi_eigenvalue()
+            self.coarse_solve = coarse_factor.result()
         self.iterations: list[int] = []
 
     @property
