@@ -75,12 +75,11 @@ class Response:
         """Full DOF displacement vector (mm) at time step ``step``."""
         return self.vectors @ self.coeffs[:, step]
 
-    def max_displacement_mm(self, steps_per_block: int = 64) -> np.ndarray:
+    def max_displacement_mm(self) -> np.ndarray:
         """Largest nodal displacement magnitude (mm) at each time.
 
         Nodes in chunks (on two threads), each over all steps: the squared magnitudes of a chunk stay in
         cache, and the square root is taken of the maxima only (the same values: the root is monotonic).
-        ``steps_per_block`` is not used any more (kept for callers).
         """
         nodal = self.vectors.reshape(-1, 3, self.vectors.shape[1])
 
