@@ -106,8 +106,7 @@ def table3_shared(args, settings: dict, history: LoadHistory) -> tuple[float, li
     model, axes = build(args, settings, phis[0])
     built = time.perf_counter()
     models = [model] + [
-        dynamics.with_load_direction(model, boundary.load_direction(axes, phi, settings["load_plane"]))
-        for phi in phis[1:]
+        model.redirected(boundary.load_direction(axes, phi, settings["load_plane"])) for phi in phis[1:]
     ]
     solved_cases = dynamics.solve_load_cases(models, history.t_s, history.force_N, settings)
     solved = time.perf_counter()

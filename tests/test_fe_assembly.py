@@ -15,6 +15,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import meshio
 import numpy as np
 import pytest
@@ -112,7 +114,7 @@ def test_load_directions_solved_together_equal_one_solve_each(tube):
     force_N = 2400.0 * np.sin(np.pi * np.clip(t_s / 0.04, 0.0, 1.0)) ** 2
     settings = {"method": "modal", "n_modes": 6, "rayleigh": {"alpha_per_s": 0.0, "beta_s": 0.0}}
     axes = {"long_axis": [0, 0, 1.0], "second_axis": [1.0, 0, 0]}
-    models = [dynamics.with_load_direction(tube, boundary.load_direction(axes, phi, "second_axis")) for phi in (0, 45)]
+    models = [tube.redirected(boundary.load_direction(axes, phi, "second_axis")) for phi in (0, 45)]
     together = dynamics.solve_load_cases(models, t_s, force_N, settings)
     for model, (u_unit, response, frequencies) in zip(models, together):
         alone = dynamics.solve(model, t_s, force_N, settings)
@@ -121,7 +123,7 @@ def test_load_directions_solved_together_equal_one_solve_each(tube):
         np.testing.assert_allclose(frequencies, alone[2], rtol=1e-12)
     assert models[0].K is tube.K and abs(models[0].load_unit_N.sum() - models[1].load_unit_N.sum()) > 0
     with pytest.raises(ValueError, match="share"):
-        dynamics.solve_load_cases([tube, dynamics.replace(tube, K=tube.K.copy())], t_s, force_N, settings)
+        dynamics.solve_load_cases([tube, dataclasses.replace(tube, K=tube.K.copy())], t_s, force_N, settings)
 
 
 def test_strain_history_blocks_equal_the_dense_array(tube, monkeypatch):

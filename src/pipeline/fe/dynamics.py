@@ -27,13 +27,13 @@ from __future__ import annotations
 import logging
 import time
 from collections.abc import Callable
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
 import scipy.sparse as sp
 from scipy.sparse.linalg import LinearOperator, eigsh
 
-from pipeline.fe import boundary, elasticity
+from pipeline.fe import elasticity
 from pipeline.fe.model import FEModel
 from pipeline.fe.solver import (
     LOBPCG_ITERATIONS,
@@ -332,6 +332,42 @@ def transient_modal(
     return response, frequencies_Hz
 
 
+def modal_coefficients(
+    frequencies_Hz: np.ndarray,
+    participation: np.ndarray,
+    t_s: np.ndarray,
+    force_N: np.ndarray,
+    alpha_per_s: float,
+    beta_s: float,
+) -> np.ndarray:
+    """Coefficients (1 + n_modes, n_times) of [K⁻¹p, φ₁ … φₙ] in the modal response to ``force_N(t) · p``.
+
+    The modal equations q̈ + (α + β ω²) q̇ + ω² q = φᵀp f(t) by the Newmark scheme of
+    :func:`transient_direct`, with static correction: u = f(t) K⁻¹p + Σ φⱼ (qⱼ − φⱼᵀp f(t) / ωⱼ²).
+
+    Parameters
+    ----------
+    frequencies_Hz : ndarray, shape (n_modes,)
+    participation : ndarray, shape (n_modes,)
+        φⱼᵀp of the load vector p.
+    """
+    omega2 = (2.0 * np.pi * np.asarray(frequencies_Hz)) ** 2
+    g = np.asarray(participation, dtype=float)
+    dt_s = float(t_s[1] - t_s[0])
+    k_coef, m_coef = _effective_coefficients(dt_s, alpha_per_s, beta_s)
+    force_N = np.asarray(force_N, dtype=float)
+    q = _newmark(
+        lambda r: r / (k_coef * omega2 + m_coef),
+        lambda x: x,
+        lambda x: (alpha_per_s + beta_s * omega2) * x,
+        g,
+        force_N,
+        force_N[0] * g,
+        dt_s,
+    )
+    return np.vstack([force_N[None, :], q - np.outer(g / omega2, force_N)])
+
+
 def _modal_cases(models, t_s, force_N, alpha_per_s, beta_s, n_modes, method="auto"):
     """Modal transients of models sharing K and M (one system, one set of modes), one response per load vector."""
     PHASE_TIMES.clear()
@@ -351,24 +387,9 @@ def _modal_cases(models, t_s, force_N, alpha_per_s, beta_s, n_modes, method="aut
         phase("static")
         frequencies_Hz, modes = _frequencies_and_modes(system, n_modes)
         phase("modes")
-    omega2 = (2.0 * np.pi * frequencies_Hz) ** 2
-    damping = alpha_per_s + beta_s * omega2
-    dt_s = float(t_s[1] - t_s[0])
-    k_coef, m_coef = _effective_coefficients(dt_s, alpha_per_s, beta_s)
-    force_N = np.asarray(force_N, dtype=float)
     responses = []
     for case, model in enumerate(models):
-        g = modes.T @ model.load_unit_N
-        q = _newmark(
-            lambda r: r / (k_coef * omega2 + m_coef),
-            lambda x: x,
-            lambda x: damping * x,
-            g,
-            force_N,
-            force_N[0] * g,
-            dt_s,
-        )
-        coeffs = np.vstack([force_N[None, :], q - np.outer(g / omega2, force_N)])
+        coeffs = modal_coefficients(frequencies_Hz, modes.T @ model.load_unit_N, t_s, force_N, alpha_per_s, beta_s)
         vectors = np.column_stack([u_unit[:, case], modes])
         responses.append(Response(t_s=np.asarray(t_s), vectors=vectors, coeffs=coeffs))
     phase("newmark")
@@ -404,7 +425,7 @@ def solve_load_cases(
     """:func:`solve` for several load cases of one model (e.g. Table 3's φ_arm) at the cost of about one.
 
     The models must share K, M and the fixed DOFs and differ only in
-    ``load_unit_N`` (:func:`with_load_direction`): K is factorised (or its
+    ``load_unit_N`` (:meth:`pipeline.fe.model.FEModel.redirected`): K is factorised (or its
     preconditioner set up) once, the static responses are one block solve and
     the modes are computed once. With ``method: direct`` every case runs its
     own direct Newmark.
@@ -425,18 +446,6 @@ def solve_load_cases(
     return [
         (u_unit[:, i], transient_direct(m, t_s, force_N, alpha, beta), frequencies_Hz) for i, m in enumerate(models)
     ]
-
-
-def with_load_direction(model: FEModel, direction: np.ndarray) -> FEModel:
-    """The same model (sharing K, M, strain operator, …) with the resultant along another unit ``direction``.
-
-    The load pattern is linear in the direction (a uniform traction over the
-    loaded patches), so this equals building the model at the other φ_arm.
-    """
-    direction = np.asarray(direction, dtype=float)
-    return replace(
-        model, direction=direction, load_unit_N=boundary.patch_load_vector(model.basis, model.load_patches, direction)
-    )
 
 
 def solve(

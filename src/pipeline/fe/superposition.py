@@ -125,21 +125,8 @@ def coefficients(
     unit: UnitResponses, direction: np.ndarray, force_N: np.ndarray, t_s: np.ndarray, alpha_per_s: float, beta_s: float
 ) -> np.ndarray:
     """Coefficients (1 + n_modes, n_times) of [K⁻¹ p(d), φ₁ … φₙ] in the transient response."""
-    omega2 = (2.0 * np.pi * unit.frequencies_Hz) ** 2
-    g = unit.participation @ np.asarray(direction, dtype=float)
-    dt_s = float(t_s[1] - t_s[0])
-    k_coef, m_coef = dynamics._effective_coefficients(dt_s, alpha_per_s, beta_s)
-    force_N = np.asarray(force_N, dtype=float)
-    q = dynamics._newmark(
-        lambda r: r / (k_coef * omega2 + m_coef),
-        lambda x: x,
-        lambda x: (alpha_per_s + beta_s * omega2) * x,
-        g,
-        force_N,
-        force_N[0] * g,
-        dt_s,
-    )
-    return np.vstack([force_N[None, :], q - np.outer(g / omega2, force_N)])
+    participation = unit.participation @ np.asarray(direction, dtype=float)
+    return dynamics.modal_coefficients(unit.frequencies_Hz, participation, t_s, force_N, alpha_per_s, beta_s)
 
 
 def save(path: str | Path, model: FEModel, unit: UnitResponses, eligible: np.ndarray) -> None:
