@@ -107,6 +107,27 @@ def validity(max_displacement_mm: float, modelled_length_mm: float, strain: floa
     }
 
 
+def critical_strain(equiv_strain: np.ndarray, volumes_mm3: np.ndarray, fracture: dict) -> float:
+    """The strain criterion's measure: the (1 − ``critical_volume_fraction``) volume quantile of ε_eq."""
+    return statistics.weighted_quantile(equiv_strain, volumes_mm3, 1.0 - fracture["critical_volume_fraction"])
+
+
+def strain_criterion(critical_strain_max: float, peak_force_N: float, fracture: dict) -> dict:
+    """Strain factor of risk and failure load (N) from the largest :func:`critical_strain` over time.
+
+    Examples
+    --------
+    >>> strain_criterion(0.014, 2000.0, {"yield_strains": [0.007]})
+    {'strain_factor_of_risk': 2.0, 'failure_load_N': 1000.0}
+    """
+    first_yield = fracture["yield_strains"][0]
+    return {
+        "strain_factor_of_risk": critical_strain_max / first_yield,
+        # linear elasticity: the criterion is met at the applied peak divided by the factor of risk
+        "failure_load_N": peak_force_N * first_yield / critical_strain_max,
+    }
+
+
 def critical_volume_site_mm(values: np.ndarray, model: fe_model.FEModel, threshold: float) -> float:
     """Volume-weighted median distance (mm) from the distal end of the elements with ``values >= threshold``."""
     above = values >= threshold
@@ -158,10 +179,7 @@ def _evaluate(model, u_unit_mm, response, load, settings):
         f"volume_fraction_above_{y:g}": statistics.volume_fraction_above(eq, model.volumes_mm3, y)
         for y in fracture["yield_strains"]
     }
-    critical = fracture["critical_volume_fraction"]
-    quantile_t = np.array(
-        [statistics.weighted_quantile(eq[:, k], model.volumes_mm3, 1.0 - critical) for k in range(t_s.size)]
-    )
+    quantile_t = np.array([critical_strain(eq[:, k], model.volumes_mm3, fracture) for k in range(t_s.size)])
     critical_step = int(np.argmax(quantile_t))
     u_max_t = response.max_displacement_mm()
     peak_force_N = load.peak_N
@@ -170,7 +188,6 @@ def _evaluate(model, u_unit_mm, response, load, settings):
     static_vm = static_eq * model.E_MPa
     static_robust_vm = statistics.robust_max(static_vm, model.volumes_mm3, eligible, robust) if eligible.any() else None
     static_u_max = float(np.linalg.norm(model.nodal(peak_force_N * u_unit_mm), axis=1).max())
-    first_yield = fracture["yield_strains"][0]
     summary = {
         "von_mises": vm_peak,
         "equiv_strain": eq_peak,
@@ -188,9 +205,7 @@ def _evaluate(model, u_unit_mm, response, load, settings):
             float(vm_robust_t.max() / static_robust_vm) if static_robust_vm else None
         ),
         "max_volume_fraction_above_yield": {k: float(v.max()) for k, v in fractions.items()},
-        "strain_factor_of_risk": float(quantile_t.max() / first_yield),
-        # linear elasticity: the criterion is met at the applied peak divided by the factor of risk
-        "failure_load_N": float(peak_force_N * first_yield / quantile_t.max()),
+        **strain_criterion(float(quantile_t.max()), peak_force_N, fracture),
         "critical_volume_site_mm": critical_volume_site_mm(eq[:, critical_step], model, quantile_t[critical_step]),
         "validity": validity(
             float(u_max_t.max()),

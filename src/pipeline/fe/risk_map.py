@@ -34,7 +34,7 @@ import numpy as np
 import pandas as pd
 
 from pipeline.fe import boundary, loads, statistics, superposition
-from pipeline.fe.case import validity
+from pipeline.fe.case import critical_strain, strain_criterion, validity
 from pipeline.fe.model import read_axes
 from pipeline.fe.strain_stress import equivalent_strain
 from pipeline.io import save_figure, write_csv
@@ -170,10 +170,9 @@ def case_peaks(
     vector_eq = np.column_stack([equivalent_strain(static_strain, solved.nu), modes.equiv_strain])
     volumes, eligible = solved.volumes_mm3, solved.eligible
     fracture = settings["fracture"]
-    first_yield = fracture["yield_strains"][0]
 
     def quantile(values):
-        return statistics.weighted_quantile(values, volumes, 1.0 - fracture["critical_volume_fraction"])
+        return critical_strain(values, volumes, fracture)
 
     def robust(values):
         return statistics.robust_max(values, volumes, eligible, settings["robust"])
@@ -221,8 +220,7 @@ def case_peaks(
     quantile_max = peaks.pop("quantile_equiv_strain")
     return {
         **peaks,
-        "strain_factor_of_risk": quantile_max / first_yield,
-        "failure_load_N": history.peak_N * first_yield / quantile_max,
+        **strain_criterion(quantile_max, history.peak_N, fracture),
         "linear": validity(
             peaks["max_displacement_mm"], solved.modelled_length_mm, strain_checked, settings["validity"]
         )["linear"],
