@@ -6,7 +6,6 @@ import sys
 from pipeline.fall.scenarios import FIGURE_FILES, person_names, scenario_names
 from pipeline.fe.cases import (
     case_labels,
-    cases_of,
     check_fe_scenarios,
     fe_case_scenarios,
     grid_scenarios,
@@ -179,7 +178,7 @@ def fe_protocol_files(template):
 
 def fe_sensitivity_cases():
     """The radial-neck cases (one per φ_arm), whose GRFs load the band sensitivity table."""
-    return cases_of(FE_CASES, PAPER_LITERAL)
+    return protocol_cases(FE_CASES, PAPER_LITERAL)
 
 
 def fe_sensitivity_csv():

@@ -91,7 +91,7 @@ rule fe_sensitivity:
     input:
         mesh=rules.mesh_materials.output.vtu,
         axes=rules.mesh_volume.output.axes,
-        grf=[grf_csv(FE_CASES[case][0]) for case in fe_sensitivity_cases()],
+        grf=[grf_csv(case["scenario"]) for case in fe_sensitivity_cases()],
     output:
         csv="results/{dataset}/tables/radial_neck_sensitivity.csv",
     log:
@@ -108,7 +108,7 @@ rule fe_sensitivity:
         runtime=30,
     params:
         settings=json.dumps(config["fe"], sort_keys=True),
-        phi_arm_deg=[FE_CASES[case][1] for case in fe_sensitivity_cases()],
+        phi_arm_deg=[case["phi_arm_deg"] for case in fe_sensitivity_cases()],
         code=script_code("fe_sensitivity.py"),
     script:
         "../scripts/fe_sensitivity.py"

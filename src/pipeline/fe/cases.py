@@ -80,17 +80,6 @@ def grid_scenarios(fall: dict) -> list[dict]:
     ]
 
 
-def cases_of(cases: dict[str, tuple[str, float, str]], load_protocol: str) -> list[str]:
-    """Names of the cases of one load protocol, in configuration order.
-
-    Examples
-    --------
-    >>> cases_of({"a_phi0": ("s", 0, "a"), "b_phi0": ("s", 0, "b")}, "b")
-    ['b_phi0']
-    """
-    return [name for name, (_, _, protocol) in cases.items() if protocol == load_protocol]
-
-
 def check_fe_scenarios(fe: dict, fall: dict, fall_scenarios: list[str]) -> None:
     """Every fall scenario the FE cases are loaded with must be one the fall block simulates.
 
