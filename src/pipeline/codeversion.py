@@ -13,6 +13,7 @@ import ast
 import hashlib
 import importlib.util
 import os
+from functools import lru_cache
 from pathlib import Path
 
 PACKAGE = "pipeline"
@@ -39,6 +40,21 @@ def _module_file(name: str) -> Path | None:
         if candidate.is_file():
             return candidate
     return None
+
+
+def _file_imports(path: Path, module: str | None) -> frozenset[str]:
+    """:func:`_imports` of a file, parsed once per version of it.
+
+    Every rule's fingerprint walks the same shared modules; keyed by the file's modification time and size,
+    so an edit made while the process runs is still seen.
+    """
+    stat = path.stat()
+    return _parsed_imports(str(path), module, stat.st_mtime_ns, stat.st_size)
+
+
+@lru_cache(maxsize=4096)
+def _parsed_imports(path: str, module: str | None, mtime_ns: int, size: int) -> frozenset[str]:
+    return frozenset(_imports(Path(path).read_text(), module))
 
 
 def _imports(source: str, module: str | None) -> set[str]:
@@ -91,7 +107,7 @@ def imported_modules(script: str | os.PathLike) -> list[str]:
         parts = name.split(".")
         pending += [".".join(parts[:i]) for i in range(1, len(parts))]
         own = name if path.name != "__init__.py" else f"{name}.__init__"
-        pending += sorted(_imports(path.read_text(), own) - seen)
+        pending += sorted(_file_imports(path, own) - seen)
     return sorted(seen)
 
 
