@@ -7,7 +7,8 @@
   CHOLMOD factor and ARPACK on the same model;
 - several load directions solved together against one solve per direction;
 - block-wise strain histories, closed-form principal strains and the faster sorts of ``statistics`` against
-  the dense arrays, ``np.linalg.eigvalsh`` and numpy's stable sort;
+  the dense arrays, ``np.linalg.eigvalsh`` and numpy's stable sort; the row-wise (per-step) statistics and
+  ``case.step_statistics`` against the one-step functions;
 - the solver's single-precision smoother copy of K in its space-filling-curve numbering, and the threaded
   products, against K itself;
 - the VTU writer (geometry encoded once per mesh, fields stored) against meshio's writer, read back by meshio.
@@ -182,6 +183,65 @@ def test_statistics_sorts_equal_numpys_stable_sort():
             expected = float(np.average(v[worst], weights=w[worst]))
             statistic = {"statistic": "worst_volume", "volume_mm3": volume_mm3}
             assert statistics.robust_max(values, volumes, eligible, statistic) == expected
+
+
+def _step_fields(rng, n, n_steps):
+    """(n, n_steps) fields like a strain history's: ties, exact zeros, and a few steps all zero."""
+    values = rng.random((n, n_steps))
+    values[:, ::5] = np.round(values[:, ::5], 2)
+    values[rng.random(n) < 0.2] = 0.0
+    values[:, 1] = 0.0
+    return values
+
+
+def test_row_wise_statistics_equal_the_per_step_ones():
+    rng = np.random.default_rng(11)
+    for trial in range(12):
+        n = int(rng.integers(5, 5000))
+        values = _step_fields(rng, n, 7).T
+        volumes, eligible = rng.uniform(0.01, 3.0, n), rng.random(n) < 0.8
+        if trial % 2:  # the first row's largest values in tiny elements: the row-wise quantile must look further
+            volumes[np.argsort(values[0])[-n // 5 :]] = 1e-4
+        eligible[0] = True
+        for q in (0.5, 0.9, 0.98, 0.999, 1.0):
+            expected = [statistics.weighted_quantile(row, volumes, q) for row in values]
+            np.testing.assert_allclose(statistics.weighted_quantiles(values, volumes, q), expected, rtol=1e-12, atol=0)
+        for statistic in (
+            {"statistic": "worst_volume", "volume_mm3": 0.5},
+            {"statistic": "worst_volume", "volume_mm3": 30.0},
+            {"statistic": "worst_volume", "volume_mm3": 1e6},
+            {"statistic": "percentile", "percentile": 99.0},
+        ):
+            expected = [statistics.robust_max(row, volumes, eligible, statistic) for row in values]
+            np.testing.assert_allclose(
+                statistics.robust_maxima(values, volumes, eligible, statistic), expected, rtol=1e-12, atol=0
+            )
+
+
+def test_step_statistics_equal_the_per_step_evaluation(tube, monkeypatch):
+    from pipeline.config import validate_config
+    from pipeline.fe import case
+
+    settings = validate_config({}, "config/schemas/fe.schema.yaml")
+    rng = np.random.default_rng(12)
+    n_steps = 23
+    monkeypatch.setattr(case, "STEPS_PER_BLOCK", 5)  # several blocks, a short last one
+    eq = 1e-2 * _step_fields(rng, tube.E_MPa.size, n_steps)
+    vm = eq * tube.E_MPa[:, None]
+    eligible = tube.robust_elements(settings["robust"]["end_margin_mm"])
+    assert eligible.any() and not eligible.all()
+    got = case.step_statistics(vm, eq, tube, eligible, settings)
+    robust, fracture, volumes = settings["robust"], settings["fracture"], tube.volumes_mm3
+    for name, field in (("robust_von_mises", vm), ("robust_equiv_strain", eq)):
+        expected = [statistics.robust_max(field[:, k], volumes, eligible, robust) for k in range(n_steps)]
+        np.testing.assert_allclose(got[name], expected, rtol=1e-12, atol=0)
+    expected = [case.critical_strain(eq[:, k], volumes, fracture) for k in range(n_steps)]
+    np.testing.assert_allclose(got["critical_strain"], expected, rtol=1e-12, atol=0)
+    for y in fracture["yield_strains"]:
+        expected = statistics.volume_fraction_above(eq, volumes, y)
+        np.testing.assert_allclose(got[f"volume_fraction_above_{y:g}"], expected, rtol=1e-12, atol=1e-15)
+    nothing = case.step_statistics(vm, eq, tube, np.zeros_like(eligible), settings)
+    assert np.isnan(nothing["robust_von_mises"]).all() and np.isnan(nothing["robust_equiv_strain"]).all()
 
 
 def test_smoother_copy_in_curve_order_and_threaded_products_equal_K(tube):

@@ -41,25 +41,62 @@ def element_fields(strain: np.ndarray, model: fe_model.FEModel) -> dict:
     }
 
 
+#: time steps per block of :func:`step_statistics` (a block of both fields, transposed: 2 × 16 × 8 bytes per element)
+STEPS_PER_BLOCK = 16
+
+
+def step_statistics(
+    vm: np.ndarray, eq: np.ndarray, model: fe_model.FEModel, eligible: np.ndarray, settings: dict
+) -> dict[str, np.ndarray]:
+    """Per-step statistics of the (n_elements, n_times) von Mises and equivalent-strain histories.
+
+    ``robust_von_mises``, ``robust_equiv_strain`` (:func:`pipeline.fe.statistics.robust_maxima`; NaN with no
+    eligible element), ``critical_strain`` (:func:`critical_strain`) and ``volume_fraction_above_<y>`` of
+    each yield strain. The steps are taken a block at a time, transposed so that each step's values are
+    contiguous (a column of the histories is one value per cache line) and every statistic reads the block
+    while it is in cache.
+    """
+    n_steps, volumes = eq.shape[1], model.volumes_mm3
+    fracture, robust = settings["fracture"], settings["robust"]
+    yields = fracture["yield_strains"]
+    out = {name: np.full(n_steps, np.nan) for name in ("robust_von_mises", "robust_equiv_strain", "critical_strain")}
+    out.update({f"volume_fraction_above_{y:g}": np.empty(n_steps) for y in yields})
+    total_volume = volumes.sum()
+    for start in range(0, n_steps, STEPS_PER_BLOCK):
+        steps = slice(start, min(start + STEPS_PER_BLOCK, n_steps))
+        eq_rows = np.ascontiguousarray(eq[:, steps].T)
+        if eligible.any():
+            vm_rows = np.ascontiguousarray(vm[:, steps].T)
+            out["robust_von_mises"][steps] = statistics.robust_maxima(vm_rows, volumes, eligible, robust)
+            out["robust_equiv_strain"][steps] = statistics.robust_maxima(eq_rows, volumes, eligible, robust)
+        out["critical_strain"][steps] = statistics.weighted_quantiles(
+            eq_rows, volumes, 1.0 - fracture["critical_volume_fraction"]
+        )
+        for y in yields:
+            out[f"volume_fraction_above_{y:g}"][steps] = (eq_rows > y) @ volumes / total_volume
+    return out
+
+
 def _peak(
-    values: np.ndarray, t_s: np.ndarray, model: fe_model.FEModel, eligible: np.ndarray, robust: dict, regions: dict
+    values: np.ndarray,
+    robust_t: np.ndarray,
+    t_s: np.ndarray,
+    model: fe_model.FEModel,
+    eligible: np.ndarray,
+    regions: dict,
 ):
     """Raw and robust peaks of an (n_elements, n_times) field with time and site.
 
-    With no eligible element (the fixed and loaded regions within two margins of each other, e.g. a
-    radial-neck band next to the elbow) the robust entries are None and the robust history NaN.
+    ``robust_t`` is the field's robust maximum at each step (:func:`step_statistics`); with no eligible
+    element (the fixed and loaded regions within two margins of each other, e.g. a radial-neck band next to
+    the elbow) it is NaN and the robust entries are None.
     """
     element, step = np.unravel_index(int(np.argmax(values)), values.shape)
     peaks = [("", element, step, float(values[element, step]))]
     if eligible.any():
-        robust_t = np.array(
-            [statistics.robust_max(values[:, k], model.volumes_mm3, eligible, robust) for k in range(values.shape[1])]
-        )
         robust_step = int(np.argmax(robust_t))
         masked = np.where(eligible, values[:, robust_step], -np.inf)
         peaks.append(("robust_", int(np.argmax(masked)), robust_step, float(robust_t[robust_step])))
-    else:
-        robust_t = np.full(values.shape[1], np.nan)
     out = {f"robust_{key}": None for key in ("value", "t_s", "step", "site_pct", "site_mm", "region")}
     for prefix, e, k, value in peaks:
         site = float(statistics.site_from_distal_pct(model.axial_mm[e], model.length_mm))
@@ -69,7 +106,7 @@ def _peak(
         out[prefix + "site_pct"] = site
         out[prefix + "site_mm"] = float(model.length_mm - model.axial_mm[e])
         out[prefix + "region"] = statistics.region(site, regions["distal_pct"], regions["proximal_pct"])
-    return out, robust_t
+    return out
 
 
 def validity(max_displacement_mm: float, modelled_length_mm: float, strain: float, limits: dict) -> dict:
@@ -171,15 +208,16 @@ def _evaluate(model, u_unit_mm, response, load, settings):
     vm = eq * model.E_MPa[:, None]
     eligible = model.robust_elements(settings["robust"]["end_margin_mm"])
     robust, regions = settings["robust"], settings["regions"]
-    vm_peak, vm_robust_t = _peak(vm, t_s, model, eligible, robust, regions)
-    eq_peak, eq_robust_t = _peak(eq, t_s, model, eligible, robust, regions)
+    per_step = step_statistics(vm, eq, model, eligible, settings)
+    vm_robust_t, eq_robust_t = per_step["robust_von_mises"], per_step["robust_equiv_strain"]
+    vm_peak = _peak(vm, vm_robust_t, t_s, model, eligible, regions)
+    eq_peak = _peak(eq, eq_robust_t, t_s, model, eligible, regions)
 
     fracture = settings["fracture"]
     fractions = {
-        f"volume_fraction_above_{y:g}": statistics.volume_fraction_above(eq, model.volumes_mm3, y)
-        for y in fracture["yield_strains"]
+        f"volume_fraction_above_{y:g}": per_step[f"volume_fraction_above_{y:g}"] for y in fracture["yield_strains"]
     }
-    quantile_t = np.array([critical_strain(eq[:, k], model.volumes_mm3, fracture) for k in range(t_s.size)])
+    quantile_t = per_step["critical_strain"]
     critical_step = int(np.argmax(quantile_t))
     u_max_t = response.max_displacement_mm()
     peak_force_N = load.peak_N

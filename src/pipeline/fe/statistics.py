@@ -45,20 +45,79 @@ def weighted_quantile(values: np.ndarray, weights: np.ndarray, q: float) -> floa
     return float(values[order][min(index, values.size - 1)])
 
 
-def _worst_first(values: np.ndarray, volumes: np.ndarray, volume_mm3: float) -> np.ndarray:
+def weighted_quantiles(rows: np.ndarray, weights: np.ndarray, q: float) -> np.ndarray:
+    """:func:`weighted_quantile` of each row of ``rows`` (k, n), e.g. one row per time step.
+
+    For an upper quantile only the largest values matter: the m largest of every row are picked by one
+    ``argpartition`` and sorted alone (m from 4 (1 − q) n, doubled for the rows where they carry too
+    little weight); at 206k elements 2–3 ms per row instead of the full sort's 17 ms. The cumulative
+    weight below them is the total less theirs, so a result can differ from :func:`weighted_quantile`
+    only where ``q`` of the total falls within round-off of a cumulative weight.
+    """
+    rows = np.asarray(rows, dtype=float)
+    weights = np.asarray(weights, dtype=float)
+    k, n = rows.shape
+    total = float(weights.sum())
+    target = q * total
+    out = np.empty(k)
+    pending = np.arange(k)
+    m = min(n, max(64, int(np.ceil(4.0 * (1.0 - q) * n))))
+    while pending.size and m < n:
+        values = rows[pending]
+        top = np.argpartition(values, n - m, axis=1)[:, n - m :]
+        top_values = np.take_along_axis(values, top, axis=1)
+        ascending = np.argsort(top_values, axis=1)
+        top_values = np.take_along_axis(top_values, ascending, axis=1)
+        top_weights = weights[np.take_along_axis(top, ascending, axis=1)]
+        below = total - top_weights.sum(axis=1)
+        # the quantile is among the m largest only if the weight below them is short of the target (with a margin
+        # for the round-off of the two ways of summing)
+        found = below < target - 1e-12 * total
+        cumulative = below[found, None] + np.cumsum(top_weights[found], axis=1)
+        index = np.minimum(np.count_nonzero(cumulative < target, axis=1), m - 1)
+        out[pending[found]] = top_values[found][np.arange(index.size), index]
+        pending = pending[~found]
+        m = min(n, 2 * m)
+    for row in pending:
+        out[row] = weighted_quantile(rows[row], weights, q)
+    return out
+
+
+def _worst_count(volumes: np.ndarray, volume_mm3: float) -> int:
+    """Elements enough to hold ``volume_mm3`` whatever their values: that many of the smallest volume, plus one."""
+    return int(np.ceil(volume_mm3 / volumes.min())) + 1 if volumes.min() > 0.0 else volumes.size
+
+
+def _worst_first(values: np.ndarray, volumes: np.ndarray, volume_mm3: float, threshold: float | None = None):
     """The start of ``np.argsort(-values, kind="stable")`` that holds at least ``volume_mm3``.
 
     Sorting all 200k elements at each of 313 steps cost 20 s; the k largest
     (k elements of the smallest volume already exceed ``volume_mm3``) are found
     by partition, and every element tied with the k-th is kept, so the result is
-    exactly the prefix of the full stable sort.
+    exactly the prefix of the full stable sort. ``threshold`` is that k-th largest
+    value when the caller has it already (:func:`robust_maxima`).
     """
-    k = int(np.ceil(volume_mm3 / volumes.min())) + 1 if volumes.min() > 0.0 else values.size
+    k = _worst_count(volumes, volume_mm3)
     if k >= values.size:
         return _stable_order(-values)
-    threshold = np.partition(values, values.size - k)[values.size - k]
+    if threshold is None:
+        threshold = np.partition(values, values.size - k)[values.size - k]
     candidates = np.flatnonzero(values >= threshold)
     return candidates[_stable_order(-values[candidates])]
+
+
+def _worst_volume_mean(values: np.ndarray, volumes: np.ndarray, order: np.ndarray, volume_mm3: float) -> float:
+    """Volume-weighted mean of the first elements of ``order`` (worst first) that hold ``volume_mm3``."""
+    cumulative = np.cumsum(volumes[order])
+    n = int(np.searchsorted(cumulative, volume_mm3, side="left")) + 1
+    worst = order[:n]
+    return float(np.average(values[worst], weights=volumes[worst]))
+
+
+def _no_eligible_element() -> ValueError:
+    return ValueError(
+        "config key fe.robust.end_margin_mm: no element lies outside the fixed and loaded regions and their margins"
+    )
 
 
 def robust_max(values: np.ndarray, volumes_mm3: np.ndarray, eligible: np.ndarray, statistic: dict) -> float:
@@ -76,16 +135,33 @@ def robust_max(values: np.ndarray, volumes_mm3: np.ndarray, eligible: np.ndarray
     """
     values, volumes = values[eligible], volumes_mm3[eligible]
     if values.size == 0:
-        raise ValueError(
-            "config key fe.robust.end_margin_mm: no element lies outside the fixed and loaded regions and their margins"
-        )
+        raise _no_eligible_element()
     if statistic["statistic"] == "percentile":
         return weighted_quantile(values, volumes, statistic["percentile"] / 100.0)
     order = _worst_first(values, volumes, statistic["volume_mm3"])
-    cumulative = np.cumsum(volumes[order])
-    n = int(np.searchsorted(cumulative, statistic["volume_mm3"], side="left")) + 1
-    worst = order[:n]
-    return float(np.average(values[worst], weights=volumes[worst]))
+    return _worst_volume_mean(values, volumes, order, statistic["volume_mm3"])
+
+
+def robust_maxima(rows: np.ndarray, volumes_mm3: np.ndarray, eligible: np.ndarray, statistic: dict) -> np.ndarray:
+    """:func:`robust_max` of each row of ``rows`` (k, n_elements), e.g. one row per time step.
+
+    The same values: ``worst_volume`` partitions all rows at once (one call instead of one per step) and
+    then takes each row's candidates as :func:`robust_max` does; ``percentile`` is :func:`weighted_quantiles`.
+    """
+    values, volumes = np.asarray(rows, dtype=float)[:, eligible], volumes_mm3[eligible]
+    if values.shape[1] == 0:
+        raise _no_eligible_element()
+    if statistic["statistic"] == "percentile":
+        return weighted_quantiles(values, volumes, statistic["percentile"] / 100.0)
+    volume_mm3 = statistic["volume_mm3"]
+    n, k = values.shape[1], _worst_count(volumes, volume_mm3)
+    thresholds = np.partition(values, n - k, axis=1)[:, n - k] if k < n else [None] * len(values)
+    return np.array(
+        [
+            _worst_volume_mean(row, volumes, _worst_first(row, volumes, volume_mm3, threshold), volume_mm3)
+            for row, threshold in zip(values, thresholds)
+        ]
+    )
 
 
 def site_from_distal_pct(axial_mm: np.ndarray, length_mm: float) -> np.ndarray:
