@@ -13,11 +13,13 @@ import numpy as np
 import pytest
 import skfem
 
+from pipeline.calculix import inp
 from pipeline.calculix.inp import (
     TET10_EDGES,
     Analysis,
     DeckError,
     LoadCase,
+    mesh_deck,
     model_deck,
     write_mesh_inp,
     write_model_inp,
@@ -192,6 +194,47 @@ def test_deck_is_deterministic_and_groups_materials(tmp_path):
     assert text == (tmp_path / "b.inp").read_text()
     assert text.count("*MATERIAL") == 2 and "TYPE=C3D4" in text
     assert max(len(field) for line in text.splitlines() for field in line.split(",")) <= 20
+
+
+def _mesh_deck_line_by_line(points_mm, cells, E_MPa, nu, density_t_mm3, alpha, beta, heading):
+    """The deck writer before its text was formatted in blocks (one format call per number, one line per item)."""
+    table, group = inp.material_groups(E_MPa, nu, density_t_mm3)
+    f = inp._f
+    lines = ["*HEADING", heading, "** units: mm, N, MPa, tonne, s", "*NODE, NSET=NALL"]
+    lines += [f"{i + 1}, {f(x)}, {f(y)}, {f(z)}" for i, (x, y, z) in enumerate(points_mm)]
+    lines.append(f"*ELEMENT, TYPE={inp.ELEMENT_TYPES[cells.shape[1]]}, ELSET=EALL")
+    lines += [f"{i + 1}, " + ", ".join(map(str, row)) for i, row in enumerate(cells + 1)]
+    order = np.argsort(group, kind="stable")
+    starts = np.searchsorted(group[order], np.arange(len(table) + 1))
+    for k in range(len(table)):
+        lines.append(f"*ELSET, ELSET=EMAT{k + 1}")
+        lines += inp._id_lines(order[starts[k] : starts[k + 1]] + 1)
+    for k, (E, v, rho) in enumerate(table):
+        lines += [f"*MATERIAL, NAME=MAT{k + 1}", "*ELASTIC", f"{f(E)}, {f(v)}", "*DENSITY", f(rho)]
+        if alpha != 0.0 or beta != 0.0:
+            lines.append(f"*DAMPING, ALPHA={f(alpha)}, BETA={f(beta)}")
+        lines.append(f"*SOLID SECTION, ELSET=EMAT{k + 1}, MATERIAL=MAT{k + 1}")
+    return "\n".join(lines) + "\n"
+
+
+@pytest.mark.parametrize("tet10", [False, True])
+def test_block_formatted_deck_equals_the_line_by_line_text(tet10, monkeypatch):
+    monkeypatch.setattr(inp, "ROWS_PER_FORMAT", 7)  # several chunks, a short last one
+    points, cells = box_tets(10.0, 2.0, 5, 2)
+    if tet10:
+        points, cells = to_tet10(points, cells)
+    points = points - np.array([3.0, 1.0, 0.0]) + 1e-7 * np.sin(np.arange(points.size)).reshape(points.shape)
+    n = len(cells)
+    rng = np.random.default_rng(3)
+    # materials in sets of 1 to 40 elements (lines of 16 ids and their remainders), and one per element
+    for E in (rng.choice([500.0, 700.0, 900.0, 1234.5678901234567], n), rng.uniform(600.0, 12000.0, n)):
+        nu, rho = np.full(n, 0.3), np.where(np.arange(n) % 3 == 0, 1.9e-9, 1e-9)
+        for alpha, beta in ((0.0, 0.0), (20.0, 1e-5)):
+            expected = _mesh_deck_line_by_line(points, cells, E, nu, rho, alpha, beta, "a heading")
+            got = mesh_deck(
+                points, cells, E, nu, rho, rayleigh_alpha_per_s=alpha, rayleigh_beta_s=beta, heading="a heading"
+            )
+            assert got == expected
 
 
 def test_mesh_inp_from_vtu_round_trips_through_meshio(tmp_path):

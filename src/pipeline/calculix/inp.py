@@ -93,6 +93,10 @@ class Analysis:
     output_every: int = 1
 
 
+#: rows per %-format in :func:`_rows_text` (bounds its temporary Python objects to a few MB)
+ROWS_PER_FORMAT = 32768
+
+
 def _f(x: float) -> str:
     return FLOAT_FMT.format(float(x))
 
@@ -100,6 +104,36 @@ def _f(x: float) -> str:
 def _id_lines(ids: np.ndarray) -> list[str]:
     ids = np.asarray(ids, dtype=np.int64)
     return [", ".join(map(str, ids[i : i + PER_LINE])) for i in range(0, ids.size, PER_LINE)]
+
+
+def _rows_text(row_format: str, rows: np.ndarray) -> str:
+    """``row_format % tuple(row)`` for every row of ``rows`` (2-D), concatenated.
+
+    One %-format over a chunk of rows: the formatting runs in C, where a format call per number took
+    5–7 s for the 206k-element benchmark deck. ``%d`` prints an integer-valued float as the integer, so
+    ids may share a float array with coordinates; ``%.12e`` is :data:`FLOAT_FMT`.
+    """
+    rows = np.asarray(rows)
+    return "".join(
+        (row_format * len(chunk)) % tuple(chunk.ravel().tolist())
+        for chunk in (rows[i : i + ROWS_PER_FORMAT] for i in range(0, len(rows), ROWS_PER_FORMAT))
+    )
+
+
+def _id_sets(header: str, ids: np.ndarray, starts: np.ndarray) -> str:
+    """Text of the sets ``ids[starts[k]:starts[k + 1]]`` (none empty), each led by ``header % (k + 1)`` (one ``%d``).
+
+    The same lines as ``header`` then :func:`_id_lines` per set (:data:`PER_LINE` ids a line), from one
+    %-format (the benchmark deck has 206k single-element material sets).
+    """
+    ids = np.asarray(ids, dtype=np.int64)
+    sizes = np.diff(starts)
+    position = np.arange(ids.size) - np.repeat(starts[:-1], sizes)
+    first = position == 0
+    last = (position % PER_LINE == PER_LINE - 1) | (position == np.repeat(sizes, sizes) - 1)
+    pieces = np.where(first, header + "\n%d", "%d")
+    template = "".join(np.strings.add(pieces, np.where(last, "\n", ", ")).tolist())
+    return template % tuple(np.insert(ids, starts[:-1], np.arange(1, sizes.size + 1)).tolist())
 
 
 def check_mesh(points_mm, cells, E_MPa, nu, density_t_mm3) -> None:
@@ -200,22 +234,23 @@ def mesh_deck(
     points_mm = np.asarray(points_mm, dtype=float)
     cells = np.asarray(cells, dtype=np.int64)
     table, group = material_groups(E_MPa, nu, density_t_mm3)
-    lines = ["*HEADING", heading, "** units: mm, N, MPa, tonne, s", "*NODE, NSET=NALL"]
-    lines += [f"{i + 1}, {_f(x)}, {_f(y)}, {_f(z)}" for i, (x, y, z) in enumerate(points_mm)]
-    lines.append(f"*ELEMENT, TYPE={ELEMENT_TYPES[cells.shape[1]]}, ELSET=EALL")
-    lines += [f"{i + 1}, " + ", ".join(map(str, row)) for i, row in enumerate(cells + 1)]
-    damping = rayleigh_alpha_per_s != 0.0 or rayleigh_beta_s != 0.0
+    ids = np.arange(1, len(points_mm) + 1)
+    text = [
+        f"*HEADING\n{heading}\n** units: mm, N, MPa, tonne, s\n*NODE, NSET=NALL\n",
+        _rows_text("%d, %.12e, %.12e, %.12e\n", np.column_stack([ids, points_mm])),
+        f"*ELEMENT, TYPE={ELEMENT_TYPES[cells.shape[1]]}, ELSET=EALL\n",
+        _rows_text("%d" + ", %d" * cells.shape[1] + "\n", np.column_stack([np.arange(1, len(cells) + 1), cells + 1])),
+    ]
     order = np.argsort(group, kind="stable")
     starts = np.searchsorted(group[order], np.arange(len(table) + 1))
-    for k in range(len(table)):
-        lines.append(f"*ELSET, ELSET=EMAT{k + 1}")
-        lines += _id_lines(order[starts[k] : starts[k + 1]] + 1)
-    for k, (E, v, rho) in enumerate(table):
-        lines += [f"*MATERIAL, NAME=MAT{k + 1}", "*ELASTIC", f"{_f(E)}, {_f(v)}", "*DENSITY", _f(rho)]
-        if damping:
-            lines.append(f"*DAMPING, ALPHA={_f(rayleigh_alpha_per_s)}, BETA={_f(rayleigh_beta_s)}")
-        lines.append(f"*SOLID SECTION, ELSET=EMAT{k + 1}, MATERIAL=MAT{k + 1}")
-    return "\n".join(lines) + "\n"
+    text.append(_id_sets("*ELSET, ELSET=EMAT%d", order + 1, starts))
+    damping = rayleigh_alpha_per_s != 0.0 or rayleigh_beta_s != 0.0
+    damping_line = f"*DAMPING, ALPHA={_f(rayleigh_alpha_per_s)}, BETA={_f(rayleigh_beta_s)}\n" if damping else ""
+    material = "*MATERIAL, NAME=MAT%d\n*ELASTIC\n%.12e, %.12e\n*DENSITY\n%.12e\n"
+    material += damping_line + "*SOLID SECTION, ELSET=EMAT%d, MATERIAL=MAT%d\n"
+    number = np.arange(1, len(table) + 1)
+    text.append(_rows_text(material, np.column_stack([number, table, number, number])))
+    return "".join(text)
 
 
 def write_mesh_inp(path: str | os.PathLike, points_mm, cells, E_MPa, nu, density_t_mm3) -> None:
