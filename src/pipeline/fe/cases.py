@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 from pipeline.config import ConfigError
 from pipeline.fall.scenarios import grid_scenario_name
 
@@ -106,6 +108,12 @@ def check_fe_scenarios(fe: dict, fall: dict, fall_scenarios: list[str]) -> None:
     ...
     pipeline.config.ConfigError: config key fe.paper_scenario: fall scenario 'v1.5_phi15' is not configured: \
 fall.grid has v0_m_s [1.0] and phi_arm_deg [0], fall.custom_scenarios []
+    >>> check_fe_scenarios({"protocol": "paper", "paper_scenario": "v1.0_phi0"}, fall, ["v1_phi0"])
+    Traceback (most recent call last):
+    ...
+    pipeline.config.ConfigError: config key fe.paper_scenario: fall scenario 'v1.0_phi0' is not configured: \
+fall.grid has v0_m_s [1.0] and phi_arm_deg [0], fall.custom_scenarios [] (grid scenarios are spelled \
+v{v0:g}_phi{phi:g}: did you mean 'v1_phi0'?)
     """
     if fe["protocol"] == "paper":
         key, wanted = "fe.paper_scenario", [fe["paper_scenario"]]
@@ -115,8 +123,20 @@ fall.grid has v0_m_s [1.0] and phi_arm_deg [0], fall.custom_scenarios []
     missing = [name for name in wanted if name not in set(fall_scenarios)]
     if missing:
         grid = fall["grid"]
+        spelled = _grid_spelling(missing[0])
+        hint = (
+            f" (grid scenarios are spelled v{{v0:g}}_phi{{phi:g}}: did you mean {spelled!r}?)"
+            if spelled in set(fall_scenarios)
+            else ""
+        )
         raise ConfigError(
             f"config key {key}: fall scenario {missing[0]!r} is not configured: fall.grid has v0_m_s "
             f"{list(grid['v0_m_s'])} and phi_arm_deg {list(grid['phi_arm_deg'])}, fall.custom_scenarios "
-            f"{sorted(fall.get('custom_scenarios') or {})}"
+            f"{sorted(fall.get('custom_scenarios') or {})}{hint}"
         )
+
+
+def _grid_spelling(name: str) -> str | None:
+    """The grid's own name for a scenario written with other number formatting (``v2.0_phi20.0`` → ``v2_phi20``)."""
+    match = re.fullmatch(r"v([0-9]*\.?[0-9]+)_phi([0-9]*\.?[0-9]+)", name)
+    return grid_scenario_name(float(match[1]), float(match[2])) if match else None
