@@ -1,7 +1,8 @@
 """Large-mesh machinery (issue 12 item 3) against references.
 
 - the vectorised stiffness, mass and strain operator against scikit-fem's own form assembly (the previous
-  implementation), 4- and 10-node tets, heterogeneous E and ν, to round-off;
+  implementation), 4- and 10-node tets, heterogeneous E and ν, to round-off; the node-pair pattern against
+  ``np.unique`` of the pairs and the DOF locations against scikit-fem's, exactly;
 - the 4-node space inside the 10-node one: Pᵀ K₁₀ P = K₄ exactly;
 - the two-level iterative solver (PCG + LOBPCG, used above ``dynamics.DIRECT_MAX_FREE_DOFS``) against the
   CHOLMOD factor and ARPACK on the same model;
@@ -85,6 +86,23 @@ def test_vectorised_assembly_equals_scikit_fem_forms(mesh_and_materials, order):
     expected = np.stack([sym[:, a, b] for a, b in elasticity.STRAIN_PAIRS], axis=1)
     assert relative((elasticity.strain_operator(basis) @ u).reshape(-1, 6), expected) < 1e-12
     np.testing.assert_allclose(elasticity.element_volumes_mm3(basis), reference.dx.sum(axis=1), rtol=1e-13)
+
+
+@pytest.mark.parametrize("order", [4, 10])
+def test_node_pair_pattern_and_dof_locations_equal_direct_constructions(mesh_and_materials, order):
+    mesh = mesh_and_materials[0]
+    basis = elasticity.vector_basis(mesh, order)
+    np.testing.assert_array_equal(basis.doflocs, Basis(mesh, ElementVector(elasticity.ELEMENTS[order]())).doflocs)
+    indptr, indices, position, transpose = elasticity._node_pair_pattern(basis)
+    nodes = elasticity._element_nodes(basis).T.astype(np.int64)  # (n_local, n_elements)
+    n_local, n_nodes = nodes.shape[0], basis.N // 3
+    pairs = np.repeat(nodes, n_local, axis=0) * n_nodes + np.tile(nodes, (n_local, 1))  # row n_local·i + j
+    keys, inverse = np.unique(pairs, return_inverse=True)  # the pattern's entries in CSR order
+    np.testing.assert_array_equal(position, inverse.reshape(position.shape))
+    np.testing.assert_array_equal(indices, keys % n_nodes)
+    np.testing.assert_array_equal(indptr, np.searchsorted(keys // n_nodes, np.arange(n_nodes + 1)))
+    rows = np.repeat(np.arange(n_nodes), np.diff(indptr))
+    np.testing.assert_array_equal(keys[transpose], indices * n_nodes + rows)
 
 
 def test_four_node_stiffness_is_the_galerkin_projection_of_the_ten_node_one(mesh_and_materials):
@@ -226,11 +244,12 @@ def test_step_statistics_equal_the_per_step_evaluation(tube, monkeypatch):
     rng = np.random.default_rng(12)
     n_steps = 23
     monkeypatch.setattr(case, "STEPS_PER_BLOCK", 5)  # several blocks, a short last one
+    monkeypatch.setattr(case, "ELEMENTS_PER_CHUNK", 37)
     eq = 1e-2 * _step_fields(rng, tube.E_MPa.size, n_steps)
     vm = eq * tube.E_MPa[:, None]
     eligible = tube.robust_elements(settings["robust"]["end_margin_mm"])
     assert eligible.any() and not eligible.all()
-    got = case.step_statistics(vm, eq, tube, eligible, settings)
+    got = case.step_statistics(eq, tube, eligible, settings)
     robust, fracture, volumes = settings["robust"], settings["fracture"], tube.volumes_mm3
     for name, field in (("robust_von_mises", vm), ("robust_equiv_strain", eq)):
         expected = [statistics.robust_max(field[:, k], volumes, eligible, robust) for k in range(n_steps)]
@@ -240,7 +259,7 @@ def test_step_statistics_equal_the_per_step_evaluation(tube, monkeypatch):
     for y in fracture["yield_strains"]:
         expected = statistics.volume_fraction_above(eq, volumes, y)
         np.testing.assert_allclose(got[f"volume_fraction_above_{y:g}"], expected, rtol=1e-12, atol=1e-15)
-    nothing = case.step_statistics(vm, eq, tube, np.zeros_like(eligible), settings)
+    nothing = case.step_statistics(eq, tube, np.zeros_like(eligible), settings)
     assert np.isnan(nothing["robust_von_mises"]).all() and np.isnan(nothing["robust_equiv_strain"]).all()
 
 
