@@ -23,8 +23,14 @@ from concurrent.futures import ThreadPoolExecutor
 import numpy as np
 import scipy.linalg
 import scipy.sparse as sp
+from scipy.sparse import _sparsetools
 from sksparse.cholmod import CholmodNotPositiveDefiniteError, cholesky
 from threadpoolctl import threadpool_limits
+
+try:
+    from numpy._core.multiarray import _set_madvise_hugepage
+except ImportError:  # numpy < 2
+    from numpy.core.multiarray import _set_madvise_hugepage
 
 
 def factorize(matrix: sp.spmatrix) -> Callable[[np.ndarray], np.ndarray]:
@@ -68,6 +74,24 @@ def one_blas_thread() -> Iterator[None]:
         yield
 
 
+@contextlib.contextmanager
+def no_hugepage_advice() -> Iterator[None]:
+    """Run a block whose large arrays are short-lived without numpy's transparent-huge-page advice.
+
+    numpy asks the kernel (madvise) for huge pages for every array above 4 MB; where the kernel then
+    compacts memory to find them at the first touch (``transparent_hugepage/defrag`` = ``madvise``, this
+    machine's and a common default) a fresh temporary costs far more than its 4 kB pages would: the model
+    assembly at 206k 10-node tets took 29–31 s with the advice and 14–15 s without (system time 16–18 s
+    against 3 s, two pairs of runs; docs/decisions.md, "FE at 200k elements"). The solver keeps the
+    advice: its vector blocks are gathered at random and huge pages spare it TLB misses.
+    """
+    previous = _set_madvise_hugepage(False)
+    try:
+        yield
+    finally:
+        _set_madvise_hugepage(previous)
+
+
 #: worker threads for sparse products with a block of vectors (scipy's sparse kernels release the GIL)
 MATMAT_THREADS = 2
 #: Chebyshev smoothing degree of the two-level V-cycle (2·degree K products per V-cycle). At 250k DOFs, PCG to
@@ -109,15 +133,29 @@ class RowSplit:
             self.parts.append((r0, r1, part))
 
     def __matmul__(self, X: np.ndarray) -> np.ndarray:
-        if len(self.parts) == 1 or X.shape[0] < 10_000:
+        if len(self.parts) == 1 or X.shape[0] < 10_000 or X.ndim > 2 or X.dtype != self.matrix.dtype:
             return self.matrix @ X
-        # the product's own type (a float32 matrix on float32 vectors stays float32)
-        out = np.empty((self.shape[0],) + X.shape[1:], dtype=np.result_type(self.matrix.dtype, X.dtype))
+        out = np.zeros((self.shape[0],) + X.shape[1:], dtype=X.dtype)
         X = np.ascontiguousarray(X)
 
         def run(part):
+            # scipy's own CSR kernel (``A @ X`` calls it), accumulating straight into the rows of ``out``: the
+            # public product would return a new array for each part, to be copied into ``out`` (at 206k tets
+            # 120 MB per block of 16 vectors, each fresh page zeroed by the kernel)
             r0, r1, block = part
-            out[r0:r1] = block @ X
+            if X.ndim == 1:
+                _sparsetools.csr_matvec(r1 - r0, self.shape[1], block.indptr, block.indices, block.data, X, out[r0:r1])
+            else:
+                _sparsetools.csr_matvecs(
+                    r1 - r0,
+                    self.shape[1],
+                    X.shape[1],
+                    block.indptr,
+                    block.indices,
+                    block.data,
+                    X.ravel(),
+                    out[r0:r1].ravel(),
+                )
 
         with ThreadPoolExecutor(len(self.parts) - 1) as pool:
             others = [pool.submit(run, part) for part in self.parts[1:]]
