@@ -43,18 +43,27 @@ def element_fields(strain: np.ndarray, model: fe_model.FEModel) -> dict:
 
 #: time steps per block of :func:`step_statistics` (a block of both fields, transposed: 2 × 16 × 8 bytes per element)
 STEPS_PER_BLOCK = 16
+#: elements per chunk of :func:`_rows_of_steps` (a chunk's rows of a block of steps stay in cache)
+ELEMENTS_PER_CHUNK = 2048
 
 
-def step_statistics(
-    vm: np.ndarray, eq: np.ndarray, model: fe_model.FEModel, eligible: np.ndarray, settings: dict
-) -> dict[str, np.ndarray]:
-    """Per-step statistics of the (n_elements, n_times) von Mises and equivalent-strain histories.
+def _rows_of_steps(values: np.ndarray, steps: slice) -> np.ndarray:
+    """``values[:, steps].T`` (n_elements, n_times → k, n_elements) as a C-contiguous copy, chunk by chunk of
+    elements: the whole strided block at once took 1.5× as long (its cache lines were read once per step)."""
+    out = np.empty((len(range(*steps.indices(values.shape[1]))), values.shape[0]))
+    for start in range(0, values.shape[0], ELEMENTS_PER_CHUNK):
+        out[:, start : start + ELEMENTS_PER_CHUNK] = values[start : start + ELEMENTS_PER_CHUNK, steps].T
+    return out
+
+
+def step_statistics(eq: np.ndarray, model: fe_model.FEModel, eligible: np.ndarray, settings: dict) -> dict:
+    """Per-step statistics of the (n_elements, n_times) equivalent-strain history ``eq``.
 
     ``robust_von_mises``, ``robust_equiv_strain`` (:func:`pipeline.fe.statistics.robust_maxima`; NaN with no
     eligible element), ``critical_strain`` (:func:`critical_strain`) and ``volume_fraction_above_<y>`` of
-    each yield strain. The steps are taken a block at a time, transposed so that each step's values are
-    contiguous (a column of the histories is one value per cache line) and every statistic reads the block
-    while it is in cache.
+    each yield strain, arrays (n_times,). The steps are taken a block at a time, transposed so that each
+    step's values are contiguous (a column of ``eq`` is one value per cache line) and every statistic reads
+    the block while it is in cache; von Mises is E · ε_eq of the block (the same products as ``eq · E``).
     """
     n_steps, volumes = eq.shape[1], model.volumes_mm3
     fracture, robust = settings["fracture"], settings["robust"]
@@ -64,9 +73,9 @@ def step_statistics(
     total_volume = volumes.sum()
     for start in range(0, n_steps, STEPS_PER_BLOCK):
         steps = slice(start, min(start + STEPS_PER_BLOCK, n_steps))
-        eq_rows = np.ascontiguousarray(eq[:, steps].T)
+        eq_rows = _rows_of_steps(eq, steps)
         if eligible.any():
-            vm_rows = np.ascontiguousarray(vm[:, steps].T)
+            vm_rows = eq_rows * model.E_MPa
             out["robust_von_mises"][steps] = statistics.robust_maxima(vm_rows, volumes, eligible, robust)
             out["robust_equiv_strain"][steps] = statistics.robust_maxima(eq_rows, volumes, eligible, robust)
         out["critical_strain"][steps] = statistics.weighted_quantiles(
@@ -208,7 +217,7 @@ def _evaluate(model, u_unit_mm, response, load, settings):
     vm = eq * model.E_MPa[:, None]
     eligible = model.robust_elements(settings["robust"]["end_margin_mm"])
     robust, regions = settings["robust"], settings["regions"]
-    per_step = step_statistics(vm, eq, model, eligible, settings)
+    per_step = step_statistics(eq, model, eligible, settings)
     vm_robust_t, eq_robust_t = per_step["robust_von_mises"], per_step["robust_equiv_strain"]
     vm_peak = _peak(vm, vm_robust_t, t_s, model, eligible, regions)
     eq_peak = _peak(eq, eq_robust_t, t_s, model, eligible, regions)
