@@ -113,10 +113,10 @@ properties:
         maximum: 90
         default: 45.0
       lateral:
-        description: "How the lateral (scaphoid) side is found: bow (the convex side of the shaft's bow: the radius bows laterally; works for left and right radii) or a signed axis of bone_axes.json."
+        description: "How the lateral (scaphoid) side is found: ulna (away from the ulna at the wrist, found by the segmentation: any pronation, either side, also a scan of the distal forearm only), bow (the convex side of the shaft's bow: the radius bows laterally; needs the shaft), auto (ulna when the segmentation found it at the wrist, else bow) or a signed axis of bone_axes.json."
         type: string
-        enum: [bow, second_axis, -second_axis, third_axis, -third_axis]
-        default: bow
+        enum: [auto, ulna, bow, second_axis, -second_axis, third_axis, -third_axis]
+        default: auto
   load_plane:
     description: "Axis of bone_axes.json that, with the long axis, spans the plane in which the GRF is tilted by phi_arm."
     type: string

@@ -116,6 +116,7 @@ def protocol_model(
             segment["points_mm"], faces, normals, axes, physio["articular_depth_mm"], physio["articular_max_angle_deg"]
         )
         found = sites.fossae(segment["points_mm"], faces, articular, axes, whole_lateral, bow)
+        found["lateral_rule"] = sites.resolved_lateral_rule(axes, physio["lateral"])
         share = physio["scaphoid_fraction"]
         patches = [(faces[found["scaphoid"]], share), (faces[found["lunate"]], 1.0 - share)]
         model = build_model(

@@ -11,8 +11,9 @@ or a right radius and for either slice order; nothing here is tuned on the paper
 - Distal articular surface: boundary faces near the distal end whose outward normal points distally
   (:func:`articular_faces`).
 - Scaphoid and lunate fossae: the articular surface split across its mediolateral (widest) axis at its
-  area centroid, the scaphoid fossa on the lateral side (:func:`fossae`); lateral is the convex side of the
-  shaft's bow (:func:`bow_mm`), as the radius bows laterally.
+  area centroid, the scaphoid fossa on the lateral side (:func:`fossae`); lateral is away from the ulna at
+  the wrist when the segmentation found it, else the convex side of the shaft's bow (:func:`bow_mm`), as the
+  radius bows laterally (:func:`lateral_direction`).
 """
 
 from __future__ import annotations
@@ -266,16 +267,58 @@ def bow_mm(points_mm: np.ndarray, tets: np.ndarray, axes: dict, stations_pct=(20
     return _transverse(stations[1] - 0.5 * (stations[0] + stations[2]), axes)
 
 
-LATERAL_CHOICES = ("bow", "second_axis", "-second_axis", "third_axis", "-third_axis")
+LATERAL_CHOICES = ("auto", "ulna", "bow", "second_axis", "-second_axis", "third_axis", "-third_axis")
 MIN_BOW_MM = 1.0
+#: Least transverse distance between the radius and the ulna at the wrist that sets the lateral side, mm
+MIN_NEIGHBOUR_OFFSET_MM = 5.0
+
+
+def resolved_lateral_rule(axes: dict, rule: str) -> str:
+    """The rule :func:`lateral_direction` applies: ``auto`` is ``ulna`` when ``axes`` place the ulna, else ``bow``."""
+    if rule != "auto":
+        return rule
+    return "ulna" if axes.get("neighbour_distal_band_centroid_mm") is not None else "bow"
 
 
 def lateral_direction(points_mm: np.ndarray, tets: np.ndarray, axes: dict, rule: str) -> tuple[np.ndarray, float]:
     """Unit transverse vector toward the lateral (radial styloid, thumb) side, and the bow (mm) it came from.
 
-    ``rule``: ``bow`` – the convex side of the shaft's bow (:func:`bow_mm`); or a signed axis of
-    ``bone_axes.json`` (``second_axis``, ``-third_axis``, ...). The bow is NaN for an axis rule.
+    ``rule``:
+
+    - ``ulna`` – away from the other long bone at the distal end (``neighbour_distal_band_centroid_mm`` of
+      ``bone_axes.json``): the ulnar head sits in the radius' ulnar notch in any pronation, on either side,
+      and also on a scan of the distal forearm only;
+    - ``bow`` – the convex side of the shaft's bow (:func:`bow_mm`): the radius bows laterally; needs the shaft;
+    - ``auto`` – ``ulna`` when the segmentation found the ulna at the wrist, else ``bow``;
+    - a signed axis of ``bone_axes.json`` (``second_axis``, ``-third_axis``, ...).
+
+    The bow is NaN unless the bow set the side.
+
+    Raises
+    ------
+    FEInputError
+        ``ulna`` without the ulna at the distal end, or with its centroid less than
+        :data:`MIN_NEIGHBOUR_OFFSET_MM` from the radius' across the long axis.
     """
+    rule = resolved_lateral_rule(axes, rule)
+    if rule == "ulna":
+        if axes.get("neighbour_distal_band_centroid_mm") is None:
+            raise FEInputError(
+                "config key fe.physiological.lateral: ulna, but the segmentation found no other long bone at the "
+                "distal end (bone_axes.json neighbour_distal_band_centroid_mm is null); use bow or a signed axis"
+            )
+        away = np.asarray(axes["distal_band_centroid_mm"], float) - np.asarray(
+            axes["neighbour_distal_band_centroid_mm"], float
+        )
+        vector = _transverse(away, axes)
+        offset = float(np.linalg.norm(vector))
+        if offset < MIN_NEIGHBOUR_OFFSET_MM:
+            raise FEInputError(
+                f"config key fe.physiological.lateral: ulna, but the other long bone lies {offset:.1f} mm from the "
+                f"radius across the long axis at the distal end (need >= {MIN_NEIGHBOUR_OFFSET_MM:g} mm); use bow "
+                "or a signed axis"
+            )
+        return vector / offset, float("nan")
     if rule == "bow":
         bow = bow_mm(points_mm, tets, axes)
         size = float(np.linalg.norm(bow))
@@ -327,7 +370,7 @@ def fossae(
         raise FEInputError(
             f"config key fe.physiological.lateral: the shaft's bow has {bow * abs(float(ml @ lateral)):.2f} mm "
             f"across the articular surface's mediolateral axis (need >= {MIN_BOW_MM:g} mm to tell lateral from "
-            "medial); set a signed bone axis instead"
+            "medial); set it to ulna (the side away from the ulna at the wrist) or a signed bone axis"
         )
     side = d @ ml >= 0.0
     out = {"scaphoid": articular[side], "lunate": articular[~side], "mediolateral_axis": ml.tolist()}

@@ -109,6 +109,41 @@ def bone_axes(
     }
 
 
+def with_distal_neighbour(axes: dict, neighbour: dict | None) -> dict:
+    """``axes`` with where the other long bone lies at the distal end (the ulna at the wrist), from the segmentation.
+
+    Parameters
+    ----------
+    axes : dict
+        :func:`bone_axes` output.
+    neighbour : dict or None
+        ``neighbour_long_bone`` of the segmentation report (:func:`pipeline.mesh.segmentation.neighbour_at_ends`).
+
+    Returns
+    -------
+    dict
+        A copy with ``distal_band_centroid_mm`` (the bone's own centroid there) and
+        ``neighbour_distal_band_centroid_mm`` (LPS mm), both None when no neighbour was found at that end.
+
+    Examples
+    --------
+    >>> axes = {"distal_point_mm": [0.0, 0.0, 100.0]}
+    >>> ends = [{"target_centroid_mm": [0, 0, 10], "neighbour_centroid_mm": [20, 0, 10]},
+    ...         {"target_centroid_mm": [0, 0, 90], "neighbour_centroid_mm": [18, 1, 90]}]
+    >>> with_distal_neighbour(axes, {"ends": ends})["neighbour_distal_band_centroid_mm"]
+    [18, 1, 90]
+    """
+    out = {**axes, "distal_band_centroid_mm": None, "neighbour_distal_band_centroid_mm": None}
+    if neighbour is None:
+        return out
+    distal = np.asarray(axes["distal_point_mm"], float)
+    end = min(neighbour["ends"], key=lambda e: float(np.linalg.norm(np.asarray(e["target_centroid_mm"]) - distal)))
+    if end["neighbour_centroid_mm"] is not None:
+        out["distal_band_centroid_mm"] = end["target_centroid_mm"]
+        out["neighbour_distal_band_centroid_mm"] = end["neighbour_centroid_mm"]
+    return out
+
+
 def write_bone_axes(path: str | Path, axes: dict) -> None:
     """Write ``bone_axes.json`` (sorted keys, stable float text)."""
     write_json(path, axes)

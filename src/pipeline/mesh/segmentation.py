@@ -734,6 +734,86 @@ def _end_area_mm2(mask, affine, axis, origin, s_lo, s_hi, end_fraction=0.15):
     return areas
 
 
+#: Share of a bone's length at each end over which it and its neighbour are averaged (:func:`neighbour_at_ends`).
+END_BAND_FRACTION = 0.2
+#: Least neighbour volume in an end band for a centroid there, mm³ (a few stray voxels say nothing).
+MIN_BAND_VOLUME_MM3 = 200.0
+
+
+def neighbour_at_ends(
+    labels: np.ndarray,
+    target: int,
+    affine: np.ndarray,
+    min_elongation: float = 3.0,
+    band_fraction: float = END_BAND_FRACTION,
+) -> dict | None:
+    """Where the other long bone lies at each end of the target bone: the ulna beside the radius.
+
+    At the wrist the ulnar head sits in the radius' ulnar notch whatever the forearm's pronation and side, so
+    the direction from the ulna to the radius there is the radius' lateral direction, also on a scan that shows
+    only the distal forearm (where the shaft's bow is not seen).
+
+    Parameters
+    ----------
+    labels : numpy.ndarray of int
+        Every bone found (0 background), ``[i, j, k]``.
+    target : int
+        The selected bone's label.
+    affine : numpy.ndarray
+        4×4 IJK→LPS (mm) affine.
+    min_elongation : float
+        A neighbour must be a long bone (:func:`elongation` at least this).
+    band_fraction : float
+        Share of the target's length at each end that is averaged.
+
+    Returns
+    -------
+    dict or None
+        ``axis`` (the target's principal axis, LPS) and ``ends``: for its low and high end along that axis,
+        ``target_centroid_mm`` and ``neighbour_centroid_mm`` (LPS mm; None where the neighbour has less than
+        :data:`MIN_BAND_VOLUME_MM3` in that band); None without another long bone of at least 1 % of the
+        bones' volume.
+
+    Examples
+    --------
+    >>> labels = np.zeros((20, 12, 60), np.int32)
+    >>> labels[3:7, 4:8, 5:55] = 1
+    >>> labels[12:16, 4:8, 5:50] = 2
+    >>> ends = neighbour_at_ends(labels, 1, np.diag([2.0, 2.0, 2.0, 1.0]))["ends"]
+    >>> [round(e["neighbour_centroid_mm"][0] - e["target_centroid_mm"][0], 1) for e in ends]
+    [18.0, 18.0]
+    """
+    affine = np.asarray(affine, float)
+    spacing = voxel_spacing_mm(affine)
+    ids, sizes = np.unique(labels[labels > 0], return_counts=True)
+    candidates = [
+        (mask_length_mm(labels == label, affine), int(label))
+        for label, size in zip(ids, sizes)
+        if label != target and size >= 0.01 * sizes.sum() and elongation(labels == label, spacing) >= min_elongation
+    ]
+    if not candidates:
+        return None
+    neighbour = max(candidates)[1]
+    own = mask_points_mm(labels == target, affine)
+    other = mask_points_mm(labels == neighbour, affine)
+    centroid, axis = principal_axis(labels == target, affine)
+    s_own, s_other = (own - centroid) @ axis, (other - centroid) @ axis
+    band = band_fraction * float(s_own.max() - s_own.min())
+    voxel_mm3 = voxel_volume_mm3(affine)
+    ends = []
+    for lo, hi in ((s_own.min(), s_own.min() + band), (s_own.max() - band, s_own.max())):
+        near = (s_other >= lo) & (s_other <= hi)
+        ends.append(
+            {
+                "target_centroid_mm": own[(s_own >= lo) & (s_own <= hi)].mean(axis=0).tolist(),
+                "neighbour_centroid_mm": other[near].mean(axis=0).tolist()
+                if near.sum() * voxel_mm3 >= MIN_BAND_VOLUME_MM3
+                else None,
+            }
+        )
+    return {"axis": axis.tolist(), "ends": ends}
+
+
 def _describe(candidates, labels, affine):
     voxel_mm3 = voxel_volume_mm3(affine)
     parts = []
@@ -1101,6 +1181,9 @@ def segmentation_report(seg: Segmentation, affine: np.ndarray, settings: dict, t
         "touches_volume_edge": seg.touches_edge,
         "selection": seg.selection,
         "settings": {k: v for k, v in settings.items() if not k.startswith("_") and k != "seed_file"},
+        "neighbour_long_bone": neighbour_at_ends(seg.labels, seg.target, affine, settings["min_elongation"])
+        if seg.labels is not None
+        else None,
     }
     if truth is not None:
         truth = np.asarray(truth, bool)

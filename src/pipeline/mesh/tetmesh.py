@@ -25,7 +25,7 @@ import numpy as np
 from pipeline.atomic import atomic_path
 from pipeline.ct.volume_io import read_volume
 from pipeline.io import write_json
-from pipeline.mesh.bone_axes import bone_axes, write_bone_axes
+from pipeline.mesh.bone_axes import bone_axes, with_distal_neighbour, write_bone_axes
 from pipeline.tetra import tet_volumes_mm3
 
 log = logging.getLogger(__name__)
@@ -272,7 +272,8 @@ def run_volume_mesh(
     volume : path
         The CT volume; only its affine is used (slice direction for ``distal_end``).
     segmentation_report : path
-        ``report.json`` of the segmentation, for the mask volume the mesh is checked against.
+        ``report.json`` of the segmentation, for the mask volume the mesh is checked against and where the
+        other long bone lies at the distal end (``bone_axes.json``, the physiological protocol's lateral side).
     settings : dict
         The ``mesh`` block.
     distal_end : {"auto", "first_slice", "last_slice"}
@@ -295,8 +296,8 @@ def run_volume_mesh(
         tolerance=settings["element_count_tolerance"],
     )
     log.info("gmsh done in %.1f s", time.perf_counter() - started)
-    mask_volume_mm3 = json.loads(Path(segmentation_report).read_text())["volume_mm3"]
-    report = quality_report(mesh, mask_volume_mm3)
+    segmentation = json.loads(Path(segmentation_report).read_text())
+    report = quality_report(mesh, segmentation["volume_mm3"])
     _, affine = read_volume(volume)
     corners = mesh.points_mm[: mesh.n_corner]
     axes = bone_axes(
@@ -307,6 +308,7 @@ def run_volume_mesh(
         distal_end=distal_end,
         end_fraction=settings["end_fraction"],
     )
+    axes = with_distal_neighbour(axes, segmentation.get("neighbour_long_bone"))
     log.info(
         "mesh: %d tets, volume %.0f mm³ (%+.2f %% vs mask), min dihedral %.1f°, length %.1f mm, distal end %s",
         report["elements"],
