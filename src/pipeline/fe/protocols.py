@@ -131,7 +131,10 @@ def protocol_model(
             "cut_mm": cut,
             "fixed_to_mm": cut + physio["pot_depth_mm"],
             "articular_from_mm": model.load_range_mm[0],
-            "bow_mm": bow,
+            # the bow on record also where the ulna set the side
+            "bow_mm": bow
+            if np.isfinite(bow)
+            else float(np.linalg.norm(sites.bow_mm(arrays["points_mm"], arrays["tets"], axes))),
             **{k: v for k, v in found.items() if k not in ("scaphoid", "lunate")},
         }
     else:
