@@ -20,6 +20,7 @@ from pipeline.ct.volume_io import (
 from pipeline.mesh.segmentation import (
     DEFAULT_SETTINGS,
     SegmentationError,
+    neighbour_at_ends,
     read_slicer_point,
     resolve_seed,
     run_segmentation,
@@ -77,6 +78,11 @@ def test_label_map_on_the_ct_grid_replaces_the_segmentation(tmp_path, small):
     mask, _ = read_volume(tmp_path / "m.nrrd")
     assert np.array_equal(mask > 0, small.labels == 1)
     assert report["selection"] == {"rule": "user label map", "label": 7} and report["voxels"] == (labels == 7).sum()
+    # the map's other bone (3, the ulna) is the neighbour whose side at the wrist sets the lateral one
+    truth = neighbour_at_ends(small.labels.astype(np.int32), 1, small.affine)
+    assert report["n_bones_found"] == 2
+    for end, true_end in zip(report["neighbour_long_bone"]["ends"], truth["ends"]):
+        assert np.allclose(end["neighbour_centroid_mm"], true_end["neighbour_centroid_mm"], atol=1e-9)
 
 
 def test_label_map_errors_say_what_differs(tmp_path, small):

@@ -275,8 +275,8 @@ def _reorient_to(array: np.ndarray, affine: np.ndarray, shape, target_affine: np
     return np.ascontiguousarray(out)
 
 
-def read_label_map(path: str | os.PathLike, label: int, shape, affine: np.ndarray, key: str = "mask") -> np.ndarray:
-    """One label of a user's label map as a boolean mask on the CT grid.
+def read_label_volume(path: str | os.PathLike, shape, affine: np.ndarray, key: str = "mask") -> np.ndarray:
+    """A user's label map (every label) as integers on the CT grid.
 
     The label map must lie on the CT's voxel grid: the same size, voxel size,
     orientation and origin (within 1e-3 mm), or the same grid stored with
@@ -285,7 +285,7 @@ def read_label_map(path: str | os.PathLike, label: int, shape, affine: np.ndarra
     Raises
     ------
     VolumeFormatError
-        The grid differs (the message says how), or ``label`` is absent (the message lists those present).
+        The grid differs (the message says how).
     """
     path = Path(path)
     array, mask_affine = read_user_volume(path, key)
@@ -296,13 +296,28 @@ def read_label_map(path: str | os.PathLike, label: int, shape, affine: np.ndarra
         if reoriented is None:
             raise VolumeFormatError(f"config key {key}: {path.name} is not on the CT's voxel grid: it has {difference}")
         array = reoriented
-    values = np.rint(array).astype(np.int64)
+    return np.rint(array).astype(np.int64)
+
+
+def read_label_map(path: str | os.PathLike, label: int, shape, affine: np.ndarray, key: str = "mask") -> np.ndarray:
+    """One label of a user's label map as a boolean mask on the CT grid (see :func:`read_label_volume`).
+
+    Raises
+    ------
+    VolumeFormatError
+        The grid differs (the message says how), or ``label`` is absent (the message lists those present).
+    """
+    return label_mask(read_label_volume(path, shape, affine, key), label, Path(path).name, key)
+
+
+def label_mask(values: np.ndarray, label: int, name: str, key: str = "mask") -> np.ndarray:
+    """``values == label``, refused naming ``<key>.label`` and the labels present when ``label`` is absent."""
     mask = values == int(label)
     if not mask.any():
         present = [int(v) for v in np.unique(values) if v != 0]
         listed = ", ".join(map(str, present[:20])) + (" …" if len(present) > 20 else "")
         raise VolumeFormatError(
-            f"config key {key.rsplit('.', 1)[0]}.label: label {label} is absent from {path.name} "
+            f"config key {key.rsplit('.', 1)[0]}.label: label {label} is absent from {name} "
             f"(labels present: {listed or 'none'})"
         )
     return mask

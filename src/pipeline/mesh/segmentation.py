@@ -1224,20 +1224,21 @@ def run_segmentation(
     mask_key : str
         Config key of ``user_mask`` for error messages (``datasets.<name>.mask``).
     """
-    from pipeline.ct.volume_io import read_label_map
+    from pipeline.ct.volume_io import label_mask, read_label_volume
     from pipeline.mesh.segmentation_qc import end_checks
 
     hu, affine = read_volume(volume)
     s = {**DEFAULT_SETTINGS, **settings}
     if user_mask:
-        mask = read_label_map(user_mask, user_label, hu.shape, affine, key=mask_key)
-        labels = mask.astype(np.int32)
+        # every label is kept: the map's other bones (the ulna of a TotalSegmentator map) count as neighbours
+        labels = read_label_volume(user_mask, hu.shape, affine, key=mask_key).astype(np.int32)
+        mask = label_mask(labels, user_label, Path(user_mask).name, key=mask_key)
         seg = Segmentation(
             mask=mask,
-            n_bones=1,
+            n_bones=int(np.unique(labels[labels > 0]).size),
             touches_edge=touches_volume_edge(mask),
             labels=labels,
-            target=1,
+            target=int(user_label),
             selection={"rule": "user label map", "label": int(user_label)},
         )
         if seg.touches_edge:
