@@ -175,3 +175,19 @@ def test_threshold_neighbour_jump_is_the_carpal_merge_signature(tmp_path, caplog
     # the default method on the same phantom is stable
     report = run_segmentation(tmp_path / "ct.nrrd", tmp_path / "m2.nrrd", tmp_path / "r2.json", DEFAULT_SETTINGS)
     assert not report["stability"]["jump"]
+
+
+@pytest.mark.parametrize("slices", [50, 80])
+@pytest.mark.parametrize("reversed_order", [False, True])
+def test_auto_finds_the_radius_on_a_wrist_scan(phantom, phantom_reversed, slices, reversed_order):
+    """The distal 75–120 mm of the forearm (no elbow): both bones cut at the volume's edge, the wrist decides."""
+    p = phantom_reversed if reversed_order else phantom
+    n_k = p.hu.shape[2]
+    start = n_k - slices if reversed_order else 0  # the wrist is at the last slice of the reversed phantom
+    shift = np.eye(4)
+    shift[2, 3] = start
+    crop = slice(start, start + slices)
+    seg = segment_bone(p.hu[:, :, crop], p.affine @ shift)
+    assert seg.selection["rule"] == "wider at the wrist"
+    assert seg.selection["elbow"] == "outside the volume (both bones cut there)"
+    assert dice(seg.mask, p.labels[:, :, crop] == 1) >= 0.98

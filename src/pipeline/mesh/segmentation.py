@@ -734,6 +734,35 @@ def _end_area_mm2(mask, affine, axis, origin, s_lo, s_hi, end_fraction=0.15):
     return areas
 
 
+def long_bones_of(labels: np.ndarray, affine: np.ndarray, min_elongation: float = 3.0) -> list[tuple[float, int]]:
+    """The long bones among labelled bones, as (length mm, label), longest first.
+
+    A long bone has at least 1 % of the bones' volume and an elongation (:func:`elongation`) of at least
+    ``min_elongation``, or is at least half as long as the longest such bone: on a scan of the distal forearm
+    only, the radius' wide metaphysis leaves its piece less elongated than the ulna's, though as long.
+
+    Examples
+    --------
+    >>> labels = np.zeros((30, 30, 40), np.int32)
+    >>> labels[2:6, 2:6, 2:38] = 1      # a slender shaft
+    >>> labels[10:28, 10:28, 2:34] = 2  # as long, but wide
+    >>> labels[10:14, 2:6, 2:6] = 3     # a small bone
+    >>> [label for _, label in long_bones_of(labels, np.eye(4))]
+    [1, 2]
+    """
+    spacing = voxel_spacing_mm(affine)
+    ids, sizes = np.unique(labels[labels > 0], return_counts=True)
+    big = [int(label) for label, size in zip(ids, sizes) if size >= 0.01 * sizes.sum()]
+    length = {label: mask_length_mm(labels == label, affine) for label in big}
+    elongated = [label for label in big if elongation(labels == label, spacing) >= min_elongation]
+    if not elongated:
+        return []
+    longest = max(length[label] for label in elongated)
+    return sorted(
+        ((length[label], label) for label in big if label in elongated or length[label] >= 0.5 * longest), reverse=True
+    )
+
+
 #: Share of a bone's length at each end over which it and its neighbour are averaged (:func:`neighbour_at_ends`).
 END_BAND_FRACTION = 0.2
 #: Least neighbour volume in an end band for a centroid there, mm³ (a few stray voxels say nothing).
@@ -784,16 +813,10 @@ def neighbour_at_ends(
     [18.0, 18.0]
     """
     affine = np.asarray(affine, float)
-    spacing = voxel_spacing_mm(affine)
-    ids, sizes = np.unique(labels[labels > 0], return_counts=True)
-    candidates = [
-        (mask_length_mm(labels == label, affine), int(label))
-        for label, size in zip(ids, sizes)
-        if label != target and size >= 0.01 * sizes.sum() and elongation(labels == label, spacing) >= min_elongation
-    ]
+    candidates = [label for _, label in long_bones_of(labels, affine, min_elongation) if label != target]
     if not candidates:
         return None
-    neighbour = max(candidates)[1]
+    neighbour = candidates[0]
     own = mask_points_mm(labels == target, affine)
     other = mask_points_mm(labels == neighbour, affine)
     centroid, axis = principal_axis(labels == target, affine)
@@ -824,6 +847,21 @@ def _describe(candidates, labels, affine):
     return "; ".join(parts)
 
 
+def _cut_at_end(mask: np.ndarray, affine: np.ndarray, toward: np.ndarray, end_fraction: float = 0.1) -> bool:
+    """True when a bone reaches a face of the volume within ``end_fraction`` of its length from its end ``toward``.
+
+    Along the bone's own principal axis: the pair's axis of two short side-by-side pieces tilts towards the
+    line between them.
+    """
+    border = np.zeros(mask.shape, bool)
+    border[[0, -1], :, :] = border[:, [0, -1], :] = border[:, :, [0, -1]] = True
+    centroid, axis = principal_axis(mask, affine)
+    axis = axis if axis @ toward >= 0 else -axis
+    s = (mask_points_mm(mask, affine) - centroid) @ axis
+    s_cut = (mask_points_mm(mask & border, affine) - centroid) @ axis
+    return bool(np.any(s_cut >= s.max() - end_fraction * (s.max() - s.min())))
+
+
 def select_by_anatomy(
     labels: np.ndarray, affine: np.ndarray, min_elongation: float = 3.0, distal_end: str = "auto"
 ) -> tuple[int, dict]:
@@ -832,8 +870,9 @@ def select_by_anatomy(
     Of the two longest long bones (elongation ≥ ``min_elongation``), the radius
     is the one wider at the wrist, the ulna the one wider at the elbow. The
     wrist is the ``distal_end`` slice end when it is given, else the end with
-    more small bones (the carpals) beyond it. With a single long bone, that is
-    the one.
+    more small bones (the carpals) beyond it. When both bones run out of the
+    volume at the elbow end (a wrist CT), the wrist alone decides. With a
+    single long bone, that is the one.
 
     Raises
     ------
@@ -842,18 +881,13 @@ def select_by_anatomy(
         candidates' centroids in patient LPS mm, to paste into ``seed_mm``).
     """
     affine = np.asarray(affine, float)
-    spacing = voxel_spacing_mm(affine)
-    ids, sizes = np.unique(labels[labels > 0], return_counts=True)
-    long_bones = []
-    for label, size in zip(ids, sizes):
-        if size >= 0.01 * sizes.sum() and elongation(labels == label, spacing) >= min_elongation:
-            long_bones.append((mask_length_mm(labels == label, affine), int(label)))
+    ids = np.unique(labels[labels > 0])
+    long_bones = long_bones_of(labels, affine, min_elongation)
     if not long_bones:
         raise SegmentationError(
             f"config key segmentation.select: no long bone found (no region with elongation ≥ {min_elongation}); "
             "give segmentation.seed_mm (a point inside the bone)"
         )
-    long_bones.sort(reverse=True)
     if len(long_bones) == 1:
         return long_bones[0][1], {"rule": "only long bone"}
     a, b = long_bones[0][1], long_bones[1][1]
@@ -895,7 +929,11 @@ def select_by_anatomy(
         radius, ulna = (a, b) if area[a][wrist] >= area[b][wrist] else (b, a)
         wider_at_wrist = area[radius][wrist] >= 1.2 * area[ulna][wrist]
         ulna_wider_at_elbow = area[ulna][elbow] >= area[radius][elbow]
-        if wider_at_wrist and ulna_wider_at_elbow:
+        # a wrist CT: both bones run out of the volume before the elbow, whose widths then say nothing
+        toward_elbow = axis if elbow == 1 else -axis
+        elbow_outside = all(_cut_at_end(labels == lab, affine, toward_elbow) for lab in (a, b))
+        if wider_at_wrist and (ulna_wider_at_elbow or elbow_outside):
+            record["elbow"] = "outside the volume (both bones cut there)" if elbow_outside else "in the volume"
             return radius, record
         how = "the bone wider at the wrist is not also narrower at the elbow"
     raise SegmentationError(
