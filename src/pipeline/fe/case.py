@@ -17,7 +17,7 @@ import pandas as pd
 
 from pipeline.fe import boundary, dynamics, export, loads, protocols, statistics, superposition
 from pipeline.fe import model as fe_model
-from pipeline.fe.solver import one_blas_thread
+from pipeline.fe.solver import no_hugepage_advice, one_blas_thread
 from pipeline.fe.strain_stress import equivalent_strain, principal_strains
 from pipeline.io import write_csv, write_json
 
@@ -183,6 +183,7 @@ def critical_volume_site_mm(values: np.ndarray, model: fe_model.FEModel, thresho
     return float(distance[order][int(np.searchsorted(cumulative, 0.5 * cumulative[-1]))])
 
 
+@no_hugepage_advice()
 def evaluate(
     model: fe_model.FEModel, u_unit_mm: np.ndarray, response: dynamics.Response, load: loads.LoadHistory, settings: dict
 ):
@@ -408,6 +409,7 @@ def _run_case(model, unit, site, axes, settings, load_protocol, case, grf_csv, f
     return summary
 
 
+@no_hugepage_advice()
 def write_case_files(
     model: fe_model.FEModel,
     u_unit_mm: np.ndarray,

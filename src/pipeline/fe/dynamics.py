@@ -41,6 +41,7 @@ from pipeline.fe.solver import (
     TwoLevelSolver,
     factorize,
     lobpcg_lowest,
+    no_hugepage_advice,
     one_blas_thread,
     spatial_order,
 )
@@ -368,6 +369,7 @@ def modal_coefficients(
     return np.vstack([force_N[None, :], q - np.outer(g / omega2, force_N)])
 
 
+@no_hugepage_advice()
 def _modal_cases(models, t_s, force_N, alpha_per_s, beta_s, n_modes, method="auto"):
     """Modal transients of models sharing K and M (one system, one set of modes), one response per load vector."""
     PHASE_TIMES.clear()

@@ -146,6 +146,7 @@ def check_materials(E_MPa: np.ndarray, nu: np.ndarray, density_kg_m3: np.ndarray
         raise FEInputError(f"{source}: cell data nu must lie in (-1, 0.5)")
 
 
+@no_hugepage_advice()
 def build_model(
     points_mm: np.ndarray,
     tets: np.ndarray,
@@ -205,51 +206,50 @@ def build_model(
         On non-positive E or density, an empty fixed region or no loaded face.
     """
     check_materials(E_MPa, nu, density_kg_m3, source)
-    with no_hugepage_advice():  # the assembly's temporaries are large and short-lived
-        mesh = MeshTet(
-            np.ascontiguousarray(np.asarray(points_mm, dtype=float).T),
-            np.ascontiguousarray(np.asarray(tets, dtype=np.int64).T),
-        )
-        basis = elasticity.vector_basis(mesh, element_order)
-        density_t_mm3 = np.asarray(density_kg_m3, dtype=float) * DENSITY_T_MM3_PER_KG_M3
-        fixed = boundary.fixed_dofs(basis, axes, fixed_length_mm, fixed_from_mm, fixed_key)
-        length_mm = float(axes["length_mm"])
-        if load_faces is None:
-            patches = [(boundary.load_facets(mesh, axes, load_length_mm), 1.0)]
-            load_range_mm = (length_mm - load_length_mm, length_mm)
-        else:
-            patches = [(boundary.facets_of_faces(mesh, faces), float(share)) for faces, share in load_faces]
-            if load_range_mm is None:
-                s_loaded = boundary.axial_coordinate_mm(
-                    np.asarray(points_mm)[np.concatenate([np.asarray(f).ravel() for f, _ in load_faces])], axes
-                )
-                load_range_mm = (float(s_loaded.min()), float(s_loaded.max()))
-        facets = np.concatenate([f for f, _ in patches])
-        direction = boundary.load_direction(axes, phi_arm_deg, load_plane)
-        centroids = mesh.p[:, mesh.t].mean(axis=1).T
-        return FEModel(
-            basis=basis,
-            E_MPa=np.asarray(E_MPa, dtype=float),
-            nu=np.asarray(nu, dtype=float),
-            density_t_mm3=density_t_mm3,
-            K=elasticity.stiffness_matrix(basis, E_MPa, nu),
-            M=elasticity.mass_matrix(basis, density_t_mm3),
-            fixed=fixed,
-            free=_complement(fixed, basis.N),
-            load_unit_N=boundary.patch_load_vector(basis, patches, direction),
-            direction=direction,
-            load_facets=facets,
-            axial_mm=boundary.axial_coordinate_mm(centroids, axes),
-            length_mm=length_mm,
-            fixed_length_mm=float(fixed_length_mm),
-            load_length_mm=float(load_length_mm) if load_faces is None else float("nan"),
-            volumes_mm3=elasticity.element_volumes_mm3(basis),
-            strain_op=elasticity.strain_operator(basis),
-            fixed_end_mm=float(fixed_from_mm + fixed_length_mm),
-            load_range_mm=(float(load_range_mm[0]), float(load_range_mm[1])),
-            load_patches=tuple(patches),
-            modelled_length_mm=float(np.ptp(boundary.axial_coordinate_mm(mesh.p.T, axes))),
-        )
+    mesh = MeshTet(
+        np.ascontiguousarray(np.asarray(points_mm, dtype=float).T),
+        np.ascontiguousarray(np.asarray(tets, dtype=np.int64).T),
+    )
+    basis = elasticity.vector_basis(mesh, element_order)
+    density_t_mm3 = np.asarray(density_kg_m3, dtype=float) * DENSITY_T_MM3_PER_KG_M3
+    fixed = boundary.fixed_dofs(basis, axes, fixed_length_mm, fixed_from_mm, fixed_key)
+    length_mm = float(axes["length_mm"])
+    if load_faces is None:
+        patches = [(boundary.load_facets(mesh, axes, load_length_mm), 1.0)]
+        load_range_mm = (length_mm - load_length_mm, length_mm)
+    else:
+        patches = [(boundary.facets_of_faces(mesh, faces), float(share)) for faces, share in load_faces]
+        if load_range_mm is None:
+            s_loaded = boundary.axial_coordinate_mm(
+                np.asarray(points_mm)[np.concatenate([np.asarray(f).ravel() for f, _ in load_faces])], axes
+            )
+            load_range_mm = (float(s_loaded.min()), float(s_loaded.max()))
+    facets = np.concatenate([f for f, _ in patches])
+    direction = boundary.load_direction(axes, phi_arm_deg, load_plane)
+    centroids = mesh.p[:, mesh.t].mean(axis=1).T
+    return FEModel(
+        basis=basis,
+        E_MPa=np.asarray(E_MPa, dtype=float),
+        nu=np.asarray(nu, dtype=float),
+        density_t_mm3=density_t_mm3,
+        K=elasticity.stiffness_matrix(basis, E_MPa, nu),
+        M=elasticity.mass_matrix(basis, density_t_mm3),
+        fixed=fixed,
+        free=_complement(fixed, basis.N),
+        load_unit_N=boundary.patch_load_vector(basis, patches, direction),
+        direction=direction,
+        load_facets=facets,
+        axial_mm=boundary.axial_coordinate_mm(centroids, axes),
+        length_mm=length_mm,
+        fixed_length_mm=float(fixed_length_mm),
+        load_length_mm=float(load_length_mm) if load_faces is None else float("nan"),
+        volumes_mm3=elasticity.element_volumes_mm3(basis),
+        strain_op=elasticity.strain_operator(basis),
+        fixed_end_mm=float(fixed_from_mm + fixed_length_mm),
+        load_range_mm=(float(load_range_mm[0]), float(load_range_mm[1])),
+        load_patches=tuple(patches),
+        modelled_length_mm=float(np.ptp(boundary.axial_coordinate_mm(mesh.p.T, axes))),
+    )
 
 
 def _complement(indices: np.ndarray, n: int) -> np.ndarray:

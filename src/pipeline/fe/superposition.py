@@ -29,7 +29,7 @@ import numpy as np
 
 from pipeline.fe import dynamics
 from pipeline.fe.model import FEModel
-from pipeline.fe.solver import one_blas_thread
+from pipeline.fe.solver import no_hugepage_advice, one_blas_thread
 from pipeline.io import read_npz, write_npz
 
 CARTESIAN = np.eye(3)
@@ -65,6 +65,7 @@ class UnitResponses:
         return np.column_stack([self.static_mm, self.modes])
 
 
+@no_hugepage_advice()
 def unit_responses(model: FEModel, n_modes: int) -> UnitResponses:
     """Solve ``model`` once: three static unit loads and the lowest ``n_modes`` modes.
 
