@@ -280,6 +280,24 @@ def test_smoother_copy_in_curve_order_and_threaded_products_equal_K(tube):
     assert (solver.RowSplit(single, threads=2) @ x[:, :2].astype(np.float32)).dtype == np.float32
 
 
+def test_v_cycle_work_arrays_carry_nothing_from_one_application_to_the_next(tube):
+    """The V-cycle keeps its work arrays between applications: each result equals a fresh solver's first one."""
+
+    def two_level():
+        constrained = np.zeros(tube.basis.N, dtype=bool)
+        constrained[tube.fixed] = True
+        coarse_free = tube.free[tube.free < 3 * tube.basis.mesh.nvertices]
+        prolongation = sp.csc_matrix(elasticity.vertex_prolongation(tube.basis))[:, coarse_free]
+        order = solver.spatial_order(tube.basis.doflocs[:, ::3].T)
+        return solver.TwoLevelSolver(tube.K, constrained, prolongation, node_order=order)
+
+    reused = two_level()
+    rng = np.random.default_rng(9)
+    block = reused.mask(rng.standard_normal((tube.basis.N, 6)))
+    for R in (block, block[:, 2].copy(), block[:, :3].copy(), 2.0 * block):
+        np.testing.assert_array_equal(reused.precondition(R), two_level().precondition(R))
+
+
 def test_chunked_strain_and_displacement_maxima_equal_the_dense_evaluation(tube, monkeypatch):
     rng = np.random.default_rng(6)
     response = dynamics.Response(

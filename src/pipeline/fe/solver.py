@@ -76,14 +76,15 @@ def one_blas_thread() -> Iterator[None]:
 
 @contextlib.contextmanager
 def no_hugepage_advice() -> Iterator[None]:
-    """Run a block whose large arrays are short-lived without numpy's transparent-huge-page advice.
+    """Run a block (or, as a decorator, a function) without numpy's transparent-huge-page advice.
 
     numpy asks the kernel (madvise) for huge pages for every array above 4 MB; where the kernel then
     compacts memory to find them at the first touch (``transparent_hugepage/defrag`` = ``madvise``, this
-    machine's and a common default) a fresh temporary costs far more than its 4 kB pages would: the model
-    assembly at 206k 10-node tets took 29–31 s with the advice and 14–15 s without (system time 16–18 s
-    against 3 s, two pairs of runs; docs/decisions.md, "FE at 200k elements"). The solver keeps the
-    advice: its vector blocks are gathered at random and huge pages spare it TLB misses.
+    machine's and a common default) every fresh large array costs far more than its 4 kB pages would. At
+    206k 10-node tets the model assembly took 29–31 s with the advice and 14–15 s without (system time
+    16–18 s against 3 s, two pairs of runs), the solver's float32 renumbered copy of K 5.9–9.7 s against
+    0.8–0.9 s; the sparse products with blocks of vectors were no slower without it (docs/decisions.md,
+    "FE at 200k elements"). Used by the FE stage's model assembly, solves, evaluation and files.
     """
     previous = _set_madvise_hugepage(False)
     try:
@@ -133,9 +134,19 @@ class RowSplit:
             self.parts.append((r0, r1, part))
 
     def __matmul__(self, X: np.ndarray) -> np.ndarray:
+        return self.product(X)
+
+    def product(self, X: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
+        """``A @ X``, written into ``out`` (C-contiguous, of the product's shape and type) if given."""
         if len(self.parts) == 1 or X.shape[0] < 10_000 or X.ndim > 2 or X.dtype != self.matrix.dtype:
-            return self.matrix @ X
-        out = np.zeros((self.shape[0],) + X.shape[1:], dtype=X.dtype)
+            if out is None:
+                return self.matrix @ X
+            out[...] = self.matrix @ X
+            return out
+        if out is None:
+            out = np.zeros((self.shape[0],) + X.shape[1:], dtype=X.dtype)
+        else:
+            out.fill(0.0)
         X = np.ascontiguousarray(X)
 
         def run(part):
@@ -249,20 +260,23 @@ class TwoLevelSolver:
             self.inverse_order[self.order] = np.arange(n)
             self.smoother_matrix = RowSplit(_permuted_float32(K, self.order))
             self.smoother_constrained = self.constrained[self.order]
-            self.prolongation32 = prolongation[self.order].astype(np.float32)
-            self.restriction32 = self.prolongation32.T.tocsr()
+            self.prolongation32 = RowSplit(prolongation[self.order].astype(np.float32))
+            self.restriction32 = self.prolongation32.matrix.T.tocsr()
             #: 3 × 3 nodal diagonal blocks' inverses in the smoother's numbering
             self.block_inverse = nodal_block_inverse(K, self.constrained)[node_order]
             # as a block-diagonal sparse matrix: one C product instead of a batched einsum (3× faster on 16 columns)
             n_nodes = self.block_inverse.shape[0]
-            self.jacobi_matrix = sp.bsr_matrix(
-                (self.block_inverse.astype(np.float32), np.arange(n_nodes), np.arange(n_nodes + 1)), shape=K.shape
-            ).tocsr()
+            self.jacobi_matrix = RowSplit(
+                sp.bsr_matrix(
+                    (self.block_inverse.astype(np.float32), np.arange(n_nodes), np.arange(n_nodes + 1)), shape=K.shape
+                ).tocsr()
+            )
             # a few Lanczos steps underestimate λmax (15 steps: 2.88 of 2.91 converged at 250k DOFs); Chebyshev
             # must not: too small an upper bound cost 25 PCG iterations, a generous margin 1–2
             self.lambda_max = 1.25 * self._largest_jacobi_eigenvalue()
             self.coarse_solve = coarse_factor.result()
         self.iterations: list[int] = []
+        self._workspace: dict[str, np.ndarray] = {}
 
     @property
     def shape(self) -> tuple[int, int]:
@@ -283,11 +297,20 @@ class TwoLevelSolver:
         """Π K X for X zero at the constrained DOFs."""
         return self.mask(self.matrix @ X)
 
-    def _smoother_product(self, X: np.ndarray) -> np.ndarray:
+    def _smoother_product(self, X: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
         """Π K X in single precision and the smoother's numbering (X float32, zero at the constrained DOFs)."""
-        out = self.smoother_matrix @ X
+        out = self.smoother_matrix.product(X, out)
         out[self.smoother_constrained] = 0.0
         return out
+
+    def _work(self, name: str, like: np.ndarray, dtype=np.float32) -> np.ndarray:
+        """A work array of ``like``'s shape, kept from one V-cycle to the next: on a block of 16 vectors at 206k
+        tets each is 60 MB, and a fresh one at every step cost its page faults and the kernel's zeroing
+        (the V-cycle's system time)."""
+        array = self._workspace.get(name)
+        if array is None or array.shape != like.shape or array.dtype != dtype:
+            array = self._workspace[name] = np.empty(like.shape, dtype)
+        return array
 
     def _largest_jacobi_eigenvalue(self, steps: int = LANCZOS_STEPS) -> float:
         """Largest eigenvalue of D⁻¹K (D the nodal blocks) from ``steps`` Lanczos steps (a lower bound, ≈ 1 % low).
@@ -317,40 +340,43 @@ class TwoLevelSolver:
             previous_Dv, v, Dv = Dv, w / beta, Dw / beta
         return float(scipy.linalg.eigvalsh_tridiagonal(np.array(alphas), np.array(betas[: len(alphas) - 1]))[-1])
 
-    def jacobi(self, R: np.ndarray) -> np.ndarray:
+    def jacobi(self, R: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
         """D⁻¹ R, D the 3 × 3 nodal diagonal blocks of K (single precision, the smoother's numbering)."""
-        return self.jacobi_matrix @ R
+        return self.jacobi_matrix.product(R, out)
 
     def _chebyshev(self, R: np.ndarray, X: np.ndarray | None) -> np.ndarray:
         """``CHEBYSHEV_DEGREE`` Chebyshev steps for K X = R on [λmax/30, λmax] of D⁻¹K (single precision).
 
-        ``X`` (if given) is updated in place; the temporaries are updated in place too (on a block of 16
-        vectors each whole-array operation moves 60 MB at 206k elements).
+        ``X`` (if given) is updated in place, else it is the work array ``x``; the temporaries are work
+        arrays updated in place (on a block of 16 vectors each whole-array operation moves 60 MB at 206k
+        elements).
         """
         upper = self.lambda_max
         lower = upper / CHEBYSHEV_RATIO
         theta, delta = 0.5 * (upper + lower), 0.5 * (upper - lower)
         sigma = theta / delta
         rho = 1.0 / sigma
+        residual, product = self._work("residual", R), self._work("product", R)
         if X is None:
-            residual = R.copy()
+            residual[...] = R
         else:
-            residual = self._smoother_product(X)
+            self._smoother_product(X, out=residual)
             np.subtract(R, residual, out=residual)
-        step = self.jacobi(residual)
+        step = self.jacobi(residual, out=self._work("step", R))
         step *= np.float32(1.0 / theta)
         if X is None:
-            X = step.copy()
+            X = self._work("x", R)
+            X[...] = step
         else:
             X += step
+        correction = self._work("correction", R)
         for _ in range(CHEBYSHEV_DEGREE - 1):
-            residual -= self._smoother_product(step)
+            residual -= self._smoother_product(step, out=product)
             rho_next = 1.0 / (2.0 * sigma - rho)
             step *= np.float32(rho_next * rho)
-            correction = self.jacobi(residual)
+            self.jacobi(residual, out=correction)
             correction *= np.float32(2.0 * rho_next / delta)
             step += correction
-            del correction
             rho = rho_next
             X += step
         return X
@@ -361,14 +387,17 @@ class TwoLevelSolver:
         Smoothing, restriction and prolongation in single precision, the coarse solve (CHOLMOD) in double;
         the result is double.
         """
-        R32 = R.astype(np.float32)[self.order]
+        single = self._work("single", R)
+        single[...] = R
+        # mode "clip" (the indices are in range): with the default "raise" np.take writes through a temporary copy
+        R32 = np.take(single, self.order, axis=0, out=self._work("rhs", R), mode="clip")
         X = self._chebyshev(R32, None)
-        residual = self._smoother_product(X)
+        residual = self._smoother_product(X, out=self._work("residual", R))
         np.subtract(R32, residual, out=residual)
         coarse = self.coarse_solve((self.restriction32 @ residual).astype(float))
-        del residual
-        X += self.prolongation32 @ coarse.astype(np.float32)
-        return self._chebyshev(R32, X)[self.inverse_order].astype(float)
+        X += self.prolongation32.product(coarse.astype(np.float32), out=self._work("product", R))
+        X = self._chebyshev(R32, X)
+        return np.take(X, self.inverse_order, axis=0, out=single, mode="clip").astype(float)
 
     def solve(self, B: np.ndarray, rtol: float = STATIC_RTOL, maxiter: int = 500) -> np.ndarray:
         """K⁻¹ B on the unconstrained DOFs by PCG, each column to ``rtol`` relative residual.
