@@ -191,3 +191,26 @@ def test_auto_finds_the_radius_on_a_wrist_scan(phantom, phantom_reversed, slices
     assert seg.selection["rule"] == "wider at the wrist"
     assert seg.selection["elbow"] == "outside the volume (both bones cut there)"
     assert dice(seg.mask, p.labels[:, :, crop] == 1) >= 0.98
+
+
+def test_an_elbow_in_view_is_no_wrist_and_stays_off_the_radius():
+    """The capitulum over the radial head: one bone beyond the elbow, larger than the three carpals together.
+
+    Weighing the bones beyond each end took the elbow for the wrist (no end clearly heavier); counting them
+    finds the wrist. The joint is kept (< 1 % of the mask is the capitulum's). With 1.5 mm slices both ends
+    are ties again (the tests above); at 1.25 mm slices every target holds.
+    """
+    p = forearm_phantom(0, variant="elbow")
+    capitulum = (p.labels == 3) & (np.arange(p.hu.shape[2]) > p.hu.shape[2] // 2)[None, None, :]
+    carpals = (p.labels == 3) & ~capitulum
+    assert capitulum.sum() > carpals.sum()  # the elbow's one bone outweighs the wrist's three
+    seg = segment_bone(p.hu, p.affine)
+    assert seg.selection["wrist_from"].startswith("more separate bones (carpals) beyond that end (3 against 1)")
+    truth = p.labels == 1
+    assert dice(seg.mask, truth) >= 0.95 and np.sum(seg.mask & capitulum) <= 0.01 * truth.sum()
+    fine = forearm_phantom(0, variant="elbow", slice_mm=1.25)
+    fine_seg, truth = segment_bone(fine.hu, fine.affine), fine.labels == 1
+    mask = fine_seg.mask
+    assert dice(mask, truth) >= 0.95 and abs(mask.sum() / truth.sum() - 1) <= 0.03
+    assert abs(length_error_mm(mask, fine)) <= 2.0
+    assert not any(end["cut_plane"] for end in end_checks(mask, fine.hu, fine.affine, fine_seg.labels)["ends"])

@@ -376,6 +376,8 @@ PHANTOM_VARIANTS: dict[str, dict] = {
     "big_ulna": dict(_THIN_ENDS, ulna_scale=1.3, end_cortex_mm=0.8),
     # the forearm at 25° to the scanner axis (in the x–z plane), with a wider field of view
     "oblique": dict(_THIN_ENDS, tilt_deg=25.0, fov_mm=180.0),
+    # the elbow in the field of view: the capitulum against the radial head across a cartilage-filled joint
+    "elbow": dict(_THIN_ENDS, elbow=True, cartilage_hu=100.0),
     # tibia, fibula, talus and femoral condyles at 1 mm voxels (as the real CT of the issue), ends included
     "lower_leg": dict(
         anatomy="lower_leg",
@@ -439,6 +441,8 @@ class PhantomOptions:
         Factor on the second long bone's (ulna, fibula) widths and depths.
     tilt_deg : float
         Angle of the limb to the scanner (z) axis, rotated in the x–z plane about the field-of-view centre.
+    elbow : bool
+        Forearm: the humerus' capitulum over the radial head, through the joint space (label 3, as the carpals).
     """
 
     length_mm: float = 240.0
@@ -459,6 +463,7 @@ class PhantomOptions:
     supersample: int = 1
     ulna_scale: float = 1.0
     tilt_deg: float = 0.0
+    elbow: bool = False
 
     def __post_init__(self):
         for name in ("length_mm", "pixel_mm", "slice_mm", "fov_mm", "trabecular_hu_scale", "ulna_scale"):
@@ -574,7 +579,13 @@ def _small_bones(o: PhantomOptions, anatomy: _Anatomy, target_end_u: float, seco
     scaphoid = (target_end_u - 7.0, 0.0, end + o.joint_gap_mm + 5.0 * scale, 7.0, 6.0, 5.0 * scale)
     lunate = (target_end_u + 5.0, 0.0, end + o.joint_gap_mm + 5.5 * scale, 6.0, 7.0, 5.5 * scale)
     triquetrum = (second_end_u + 1.0, 2.0, end + 8.0 * scale, 5.0, 5.0, 5.0 * scale)
-    return [scaphoid, lunate, triquetrum]
+    carpals = [scaphoid, lunate, triquetrum]
+    if not o.elbow:
+        return carpals
+    # the humerus' capitulum over the radial head's cup, narrower across u so that it clears the ulna
+    target_top_u = anatomy.target_u0_mm  # the bow is 0 at both ends
+    capitulum = (target_top_u, 0.0, -o.joint_gap_mm - 10.0 * scale, 8.0, 10.0, 10.0 * scale)
+    return [*carpals, capitulum]
 
 
 class _Painter:

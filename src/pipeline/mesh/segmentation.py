@@ -847,6 +847,10 @@ def _describe(candidates, labels, affine):
     return "; ".join(parts)
 
 
+#: Smallest separate bone counted beyond an end when :func:`select_by_anatomy` looks for the carpals, mm³
+MIN_SMALL_BONE_MM3 = 100.0
+
+
 def _cut_at_end(mask: np.ndarray, affine: np.ndarray, toward: np.ndarray, end_fraction: float = 0.1) -> bool:
     """True when a bone reaches a face of the volume within ``end_fraction`` of its length from its end ``toward``.
 
@@ -870,7 +874,7 @@ def select_by_anatomy(
     Of the two longest long bones (elongation ≥ ``min_elongation``), the radius
     is the one wider at the wrist, the ulna the one wider at the elbow. The
     wrist is the ``distal_end`` slice end when it is given, else the end with
-    more small bones (the carpals) beyond it. When both bones run out of the
+    more separate bones (the carpals, at least two) beyond it. When both bones run out of the
     volume at the elbow end (a wrist CT), the wrist alone decides. With a
     single long bone, that is the one.
 
@@ -896,29 +900,31 @@ def select_by_anatomy(
     s_pair = (mask_points_mm(pair, affine) - origin) @ axis
     s_lo, s_hi = float(s_pair.min()), float(s_pair.max())
     area = {lab: _end_area_mm2(labels == lab, affine, axis, origin, s_lo, s_hi) for lab in (a, b)}
-    # which end is the wrist: the configured slice end, or the end with the small bones beyond it
-    small = {0: 0.0, 1: 0.0}
+    # Which end is the wrist: the configured slice end, or the end with more separate bones beyond it (the
+    # carpals). Counted, not weighed: an elbow in the field of view puts one humerus, larger than all the
+    # carpals together, beyond the other end.
+    beyond = {0: 0, 1: 0}
     voxel_mm3 = voxel_volume_mm3(affine)
     for label in ids:
-        if label in (a, b):
+        if label in (a, b) or (labels == label).sum() * voxel_mm3 < MIN_SMALL_BONE_MM3:
             continue
         centroid, _ = principal_axis(labels == label, affine)
         s = float((centroid - origin) @ axis)
         if s < s_lo + 0.1 * (s_hi - s_lo):
-            small[0] += (labels == label).sum() * voxel_mm3
+            beyond[0] += 1
         elif s > s_hi - 0.1 * (s_hi - s_lo):
-            small[1] += (labels == label).sum() * voxel_mm3
+            beyond[1] += 1
     slice_dir = affine[:3, 2] / np.linalg.norm(affine[:3, 2])
     if distal_end in ("first_slice", "last_slice"):
         high_is_last = float(axis @ slice_dir) > 0
         wrist = 1 if (distal_end == "last_slice") == high_is_last else 0
         how = f"distal_end {distal_end}"
-    elif max(small.values()) > 0 and min(small.values()) <= 0.5 * max(small.values()):
-        wrist = 1 if small[1] > small[0] else 0
-        how = "small bones (carpals) beyond that end"
+    elif beyond[0] != beyond[1] and max(beyond.values()) >= 2:
+        wrist = 1 if beyond[1] > beyond[0] else 0
+        how = f"more separate bones (carpals) beyond that end ({max(beyond.values())} against {min(beyond.values())})"
     else:
         wrist = None
-        how = "no end has clearly more small bones beyond it and distal_end is auto"
+        how = f"as many bones beyond each end ({beyond[0]} and {beyond[1]}), or fewer than two, and distal_end is auto"
     record = {
         "rule": "wider at the wrist",
         "wrist_from": how,
