@@ -214,3 +214,25 @@ def test_an_elbow_in_view_is_no_wrist_and_stays_off_the_radius():
     assert dice(mask, truth) >= 0.95 and abs(mask.sum() / truth.sum() - 1) <= 0.03
     assert abs(length_error_mm(mask, fine)) <= 2.0
     assert not any(end["cut_plane"] for end in end_checks(mask, fine.hu, fine.affine, fine_seg.labels)["ends"])
+
+
+def test_both_forearms_in_view_list_each_radius_and_a_pasted_one_is_segmented(phantom):
+    """A right forearm beside its mirror image (a left one): two pairs of long bones side by side.
+
+    Before, the two longest bones (the ulnas) were taken as one forearm and their centroids offered as the
+    radius's; now each forearm's radius is listed, and pasting either into seed_mm selects that radius.
+    """
+    n = phantom.hu.shape[0]
+    hu = np.concatenate([phantom.hu[::-1], phantom.hu], axis=0)
+    truth = np.concatenate([phantom.labels[::-1], phantom.labels], axis=0) == 1
+    affine = phantom.affine.copy()
+    affine[0, 3] -= n * affine[0, 0]
+    with pytest.raises(SegmentationError, match=r"^config key segmentation.select: auto found 2 forearms") as err:
+        segment_bone(hu, affine)
+    assert "\n" not in str(err.value)
+    centroids = re.findall(r"\[(-?[\d.]+), (-?[\d.]+), (-?[\d.]+)\]", str(err.value))
+    assert len(centroids) == 2
+    masks = [segment_bone(hu, affine, seed_mm=[float(x) for x in c]).mask for c in centroids]
+    left, right = np.zeros_like(truth), np.zeros_like(truth)
+    left[:n], right[n:] = truth[:n], truth[n:]
+    assert dice(masks[0], left) >= 0.98 and dice(masks[1], right) >= 0.98

@@ -866,35 +866,33 @@ def _cut_at_end(mask: np.ndarray, affine: np.ndarray, toward: np.ndarray, end_fr
     return bool(np.any(s_cut >= s.max() - end_fraction * (s.max() - s.min())))
 
 
-def select_by_anatomy(
-    labels: np.ndarray, affine: np.ndarray, min_elongation: float = 3.0, distal_end: str = "auto"
-) -> tuple[int, dict]:
-    """The radius among the bones found, by anatomy rather than size.
+def _forearm_pairs(
+    long_bones: list[tuple[float, int]], labels: np.ndarray, affine: np.ndarray
+) -> list[tuple[int, int]]:
+    """Long bones that lie side by side, each the other's nearest (by centroid): one pair per forearm in view.
 
-    Of the two longest long bones (elongation ≥ ``min_elongation``), the radius
-    is the one wider at the wrist, the ulna the one wider at the elbow. The
-    wrist is the ``distal_end`` slice end when it is given, else the end with
-    more separate bones (the carpals, at least two) beyond it. When both bones run out of the
-    volume at the elbow end (a wrist CT), the wrist alone decides. With a
-    single long bone, that is the one.
-
-    Raises
-    ------
-    SegmentationError
-        No long bone; or the rule cannot decide (the message lists the
-        candidates' centroids in patient LPS mm, to paste into ``seed_mm``).
+    A piece of humerus or a second limb's bones pair with neither; both forearms in view give two pairs.
+    Pairs are ordered by their bones' length; without any mutual pair, the two longest bones.
     """
-    affine = np.asarray(affine, float)
-    ids = np.unique(labels[labels > 0])
-    long_bones = long_bones_of(labels, affine, min_elongation)
-    if not long_bones:
-        raise SegmentationError(
-            f"config key segmentation.select: no long bone found (no region with elongation ≥ {min_elongation}); "
-            "give segmentation.seed_mm (a point inside the bone)"
+    labels_of = [label for _, label in long_bones]
+    centroids = {label: principal_axis(labels == label, affine)[0] for label in labels_of}
+
+    def nearest(label):
+        return min(
+            (x for x in labels_of if x != label), key=lambda x: float(np.linalg.norm(centroids[x] - centroids[label]))
         )
-    if len(long_bones) == 1:
-        return long_bones[0][1], {"rule": "only long bone"}
-    a, b = long_bones[0][1], long_bones[1][1]
+
+    pairs = []
+    for label in labels_of:
+        partner = nearest(label)
+        if nearest(partner) == label and (partner, label) not in pairs:
+            pairs.append((label, partner))
+    return pairs or [(labels_of[0], labels_of[1])]
+
+
+def _radius_of_pair(a: int, b: int, labels: np.ndarray, affine: np.ndarray, distal_end: str) -> tuple[int | None, dict]:
+    """The radius of one forearm's two long bones by :func:`select_by_anatomy`'s rule, or None with the reason."""
+    ids = np.unique(labels[labels > 0])
     pair = (labels == a) | (labels == b)
     origin, axis = principal_axis(pair, affine)
     s_pair = (mask_points_mm(pair, affine) - origin) @ axis
@@ -930,21 +928,65 @@ def select_by_anatomy(
         "wrist_from": how,
         "end_areas_mm2": {str(lab): [round(x, 1) for x in area[lab]] for lab in (a, b)},
     }
-    if wrist is not None:
-        elbow = 1 - wrist
-        radius, ulna = (a, b) if area[a][wrist] >= area[b][wrist] else (b, a)
-        wider_at_wrist = area[radius][wrist] >= 1.2 * area[ulna][wrist]
-        ulna_wider_at_elbow = area[ulna][elbow] >= area[radius][elbow]
-        # a wrist CT: both bones run out of the volume before the elbow, whose widths then say nothing
-        toward_elbow = axis if elbow == 1 else -axis
-        elbow_outside = all(_cut_at_end(labels == lab, affine, toward_elbow) for lab in (a, b))
-        if wider_at_wrist and (ulna_wider_at_elbow or elbow_outside):
-            record["elbow"] = "outside the volume (both bones cut there)" if elbow_outside else "in the volume"
-            return radius, record
-        how = "the bone wider at the wrist is not also narrower at the elbow"
+    if wrist is None:
+        return None, record
+    elbow = 1 - wrist
+    radius, ulna = (a, b) if area[a][wrist] >= area[b][wrist] else (b, a)
+    wider_at_wrist = area[radius][wrist] >= 1.2 * area[ulna][wrist]
+    ulna_wider_at_elbow = area[ulna][elbow] >= area[radius][elbow]
+    # a wrist CT: both bones run out of the volume before the elbow, whose widths then say nothing
+    toward_elbow = axis if elbow == 1 else -axis
+    elbow_outside = all(_cut_at_end(labels == lab, affine, toward_elbow) for lab in (a, b))
+    if wider_at_wrist and (ulna_wider_at_elbow or elbow_outside):
+        record["elbow"] = "outside the volume (both bones cut there)" if elbow_outside else "in the volume"
+        return radius, record
+    record["wrist_from"] = "the bone wider at the wrist is not also narrower at the elbow"
+    return None, record
+
+
+def select_by_anatomy(
+    labels: np.ndarray, affine: np.ndarray, min_elongation: float = 3.0, distal_end: str = "auto"
+) -> tuple[int, dict]:
+    """The radius among the bones found, by anatomy rather than size.
+
+    The forearm is two long bones (:func:`long_bones_of`) side by side (:func:`_forearm_pairs`); of the two,
+    the radius is the one wider at the wrist, the ulna the one wider at the elbow. The wrist is the
+    ``distal_end`` slice end when it is given, else the end with more separate bones (the carpals, at
+    least two) beyond it. When both bones run out of the volume at the elbow end (a wrist CT), the wrist
+    alone decides. With a single long bone, that is the one.
+
+    Raises
+    ------
+    SegmentationError
+        No long bone; both forearms in view (the message lists each one's radius); or the rule cannot
+        decide (the message lists the candidates' centroids in patient LPS mm, to paste into ``seed_mm``).
+    """
+    affine = np.asarray(affine, float)
+    long_bones = long_bones_of(labels, affine, min_elongation)
+    if not long_bones:
+        raise SegmentationError(
+            f"config key segmentation.select: no long bone found (no region with elongation ≥ {min_elongation}); "
+            "give segmentation.seed_mm (a point inside the bone)"
+        )
+    if len(long_bones) == 1:
+        return long_bones[0][1], {"rule": "only long bone"}
+    pairs = _forearm_pairs(long_bones, labels, affine)
+    found = [_radius_of_pair(a, b, labels, affine, distal_end) for a, b in pairs]
+    if len(pairs) > 1:
+        candidates = []
+        for (radius, _), pair in zip(found, pairs):
+            candidates += [radius] if radius is not None else list(pair)
+        raise SegmentationError(
+            f"config key segmentation.select: auto found {len(pairs)} forearms (pairs of long bones side by side); "
+            f"their radius candidates' centroids in patient LPS mm: {_describe(candidates, labels, affine)}; "
+            "set the dataset's seed_mm to the radius to model"
+        )
+    (radius, record), (a, b) = found[0], pairs[0]
+    if radius is not None:
+        return radius, record
     raise SegmentationError(
-        f"config key segmentation.select: auto cannot tell the radius from the other long bone ({how}); "
-        f"candidates' centroids in patient LPS mm: {_describe([a, b], labels, affine)}; "
+        f"config key segmentation.select: auto cannot tell the radius from the other long bone "
+        f"({record['wrist_from']}); candidates' centroids in patient LPS mm: {_describe([a, b], labels, affine)}; "
         "set the dataset's seed_mm to the radius's"
     )
 
