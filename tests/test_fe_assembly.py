@@ -278,6 +278,10 @@ def test_smoother_copy_in_curve_order_and_threaded_products_equal_K(tube):
     np.testing.assert_array_equal(split @ x, K @ x)
     np.testing.assert_array_equal(split @ x[:, 0], K @ x[:, 0])
     assert (solver.RowSplit(single, threads=2) @ x[:, :2].astype(np.float32)).dtype == np.float32
+    for matrix in (K, single):  # one vector as an (n, 1) block: the single-vector kernel gives the block kernel's sums
+        column = x[:, :1].astype(matrix.dtype)
+        out = np.full(column.shape, np.nan, dtype=matrix.dtype)
+        np.testing.assert_array_equal(solver.RowSplit(matrix, threads=2).product(column, out=out), matrix @ column)
 
 
 def test_v_cycle_work_arrays_carry_nothing_from_one_application_to_the_next(tube):

@@ -154,8 +154,12 @@ class RowSplit:
             # public product would return a new array for each part, to be copied into ``out`` (at 206k tets
             # 120 MB per block of 16 vectors, each fresh page zeroed by the kernel)
             r0, r1, block = part
-            if X.ndim == 1:
-                _sparsetools.csr_matvec(r1 - r0, self.shape[1], block.indptr, block.indices, block.data, X, out[r0:r1])
+            if X.ndim == 1 or X.shape[1] == 1:
+                # one vector, also as an (n, 1) block (the PCG's): scipy's single-vector kernel, twice as fast as its
+                # block kernel on one column (0.13 → 0.075 s for K at 206k tets), the same sums in the same order
+                _sparsetools.csr_matvec(
+                    r1 - r0, self.shape[1], block.indptr, block.indices, block.data, X.ravel(), out[r0:r1].ravel()
+                )
             else:
                 _sparsetools.csr_matvecs(
                     r1 - r0,
