@@ -849,6 +849,8 @@ def _describe(candidates, labels, affine):
 
 #: Smallest separate bone counted beyond an end when :func:`select_by_anatomy` looks for the carpals, mm³
 MIN_SMALL_BONE_MM3 = 100.0
+#: A single bone beyond an end counts as a carpal only below this share of the smaller forearm bone's volume
+SINGLE_CARPAL_FRACTION = 0.2
 
 
 def _cut_at_end(mask: np.ndarray, affine: np.ndarray, toward: np.ndarray, end_fraction: float = 0.1) -> bool:
@@ -901,28 +903,38 @@ def _radius_of_pair(a: int, b: int, labels: np.ndarray, affine: np.ndarray, dist
     # Which end is the wrist: the configured slice end, or the end with more separate bones beyond it (the
     # carpals). Counted, not weighed: an elbow in the field of view puts one humerus, larger than all the
     # carpals together, beyond the other end.
-    beyond = {0: 0, 1: 0}
     voxel_mm3 = voxel_volume_mm3(affine)
+    beyond = {0: [], 1: []}  # volumes (mm³) of the separate bones beyond each end
     for label in ids:
-        if label in (a, b) or (labels == label).sum() * voxel_mm3 < MIN_SMALL_BONE_MM3:
+        volume_mm3 = (labels == label).sum() * voxel_mm3
+        if label in (a, b) or volume_mm3 < MIN_SMALL_BONE_MM3:
             continue
         centroid, _ = principal_axis(labels == label, affine)
         s = float((centroid - origin) @ axis)
         if s < s_lo + 0.1 * (s_hi - s_lo):
-            beyond[0] += 1
+            beyond[0].append(volume_mm3)
         elif s > s_hi - 0.1 * (s_hi - s_lo):
-            beyond[1] += 1
+            beyond[1].append(volume_mm3)
+    more = 1 if len(beyond[1]) > len(beyond[0]) else 0
+    # one bone beyond an end is a carpal only if small beside the forearm bones: a humerus is not
+    smaller_bone_mm3 = min((labels == lab).sum() for lab in (a, b)) * voxel_mm3
+    carpal_like = len(beyond[more]) >= 2 or (
+        len(beyond[more]) == 1 and beyond[more][0] <= SINGLE_CARPAL_FRACTION * smaller_bone_mm3
+    )
     slice_dir = affine[:3, 2] / np.linalg.norm(affine[:3, 2])
     if distal_end in ("first_slice", "last_slice"):
         high_is_last = float(axis @ slice_dir) > 0
         wrist = 1 if (distal_end == "last_slice") == high_is_last else 0
         how = f"distal_end {distal_end}"
-    elif beyond[0] != beyond[1] and max(beyond.values()) >= 2:
-        wrist = 1 if beyond[1] > beyond[0] else 0
-        how = f"more separate bones (carpals) beyond that end ({max(beyond.values())} against {min(beyond.values())})"
+    elif len(beyond[0]) != len(beyond[1]) and carpal_like:
+        wrist = more
+        how = f"more separate bones (carpals) beyond that end ({len(beyond[more])} against {len(beyond[1 - more])})"
     else:
         wrist = None
-        how = f"as many bones beyond each end ({beyond[0]} and {beyond[1]}), or fewer than two, and distal_end is auto"
+        how = (
+            f"{len(beyond[0])} and {len(beyond[1])} separate bones beyond the two ends: no end is clearly the "
+            "wrist, and distal_end is auto"
+        )
     record = {
         "rule": "wider at the wrist",
         "wrist_from": how,
@@ -951,9 +963,9 @@ def select_by_anatomy(
 
     The forearm is two long bones (:func:`long_bones_of`) side by side (:func:`_forearm_pairs`); of the two,
     the radius is the one wider at the wrist, the ulna the one wider at the elbow. The wrist is the
-    ``distal_end`` slice end when it is given, else the end with more separate bones (the carpals, at
-    least two) beyond it. When both bones run out of the volume at the elbow end (a wrist CT), the wrist
-    alone decides. With a single long bone, that is the one.
+    ``distal_end`` slice end when it is given, else the end with more separate bones (the carpals: at
+    least two, or one small beside the forearm bones) beyond it. When both bones run out of the volume at
+    the elbow end (a wrist CT), the wrist alone decides. With a single long bone, that is the one.
 
     Raises
     ------
