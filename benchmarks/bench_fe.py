@@ -12,7 +12,8 @@ Usage::
 One case = one φ_arm alone: build the model, static solution, modes, modal transient, stresses and strains of
 every element at every step with the Table 3 statistics (``case.evaluate``), and, unless ``--no-outputs``, the
 files the workflow writes per case (``case.write_case_files``: static.vtu, peaks.vtu, a VTU frame every
-``export_every_n_steps``, series.pvd, model.inp) into a temporary directory. Each size runs in a fresh
+``export_every_n_steps``, series.pvd, model.inp) into a temporary directory, written beside the evaluation
+(``case.evaluate_and_write``, as the workflow does), so the two are timed together. Each size runs in a fresh
 interpreter so that its peak memory (max RSS) is its own. The load is a fall-like GRF (sine², 2400 N,
 peak at 73 ms, window 0.145 s as for scenario v1.5_phi15) at the default Δt; the geometry is a hollow bowed
 tube of radius size with E 600–12000 MPa per element (random) for the cost runs and varying smoothly along
@@ -107,12 +108,6 @@ def tube(size_mm: float, phi_arm_deg: float, settings: dict, smooth: bool = Fals
     )
 
 
-def write_case_outputs(model, u_unit, response, summary, strains, history, settings, directory: Path) -> None:
-    """The files the workflow writes per case after ``evaluate`` (:func:`pipeline.fe.case.write_case_files`)."""
-    files = {key: directory / name for key, name in CASE_FILES.items()}
-    case.write_case_files(model, u_unit, response, summary, strains, history, settings, files)
-
-
 def one_size(n_tets: int, element_order: int, method: str, outputs: bool) -> dict:
     settings = validate_config({"element_order": element_order}, FE_SCHEMA)
     history = fall_like_grf(settings["dt_s"])
@@ -130,11 +125,12 @@ def one_size(n_tets: int, element_order: int, method: str, outputs: bool) -> dic
     built = time.perf_counter()
     u_unit, response, frequencies = dynamics.solve(model, history.t_s, history.force_N, settings)
     solved = time.perf_counter()
-    summary, _, strains = case.evaluate(model, u_unit, response, history, settings)
-    evaluated = time.perf_counter()
-    if outputs:
+    if outputs:  # the files written beside the evaluation, as the workflow does (case.evaluate_and_write)
         with tempfile.TemporaryDirectory() as work:
-            write_case_outputs(model, u_unit, response, summary, strains, history, settings, Path(work))
+            files = {key: Path(work) / name for key, name in CASE_FILES.items()}
+            summary, _ = case.evaluate_and_write(model, u_unit, response, history, settings, files)
+    else:
+        summary, _, _ = case.evaluate(model, u_unit, response, history, settings)
     written = time.perf_counter()
     phases = getattr(dynamics, "PHASE_TIMES", {})
     return {
@@ -145,8 +141,7 @@ def one_size(n_tets: int, element_order: int, method: str, outputs: bool) -> dic
         "assembly_s": built - start,
         "solve_s": solved - built,
         **{k if k.endswith("iterations") else f"{k}_s": v for k, v in phases.items()},
-        "postprocess_s": evaluated - solved,
-        "outputs_s": written - evaluated,
+        "postprocess_and_outputs_s": written - solved,
         "total_s": written - start,
         "cpu_s": time.process_time() - cpu_start,
         "first_frequency_Hz": float(frequencies[0]),
@@ -218,7 +213,7 @@ def main() -> None:
         print(
             f"≈{n:>7d} tets ({args.element_order}-node): {r['tets']} tets, {r['dofs']} DOFs, {r['steps']} steps, "
             f"{r['solver']} | assembly {r['assembly_s']:.1f} s, solve {r['solve_s']:.1f} s ({phases}), "
-            f"post-processing {r['postprocess_s']:.1f} s, outputs {r['outputs_s']:.1f} s, "
+            f"post-processing{' and outputs' if not args.no_outputs else ''} {r['postprocess_and_outputs_s']:.1f} s, "
             f"total {r['total_s']:.1f} s (CPU {r['cpu_s']:.1f} s, both threads) | peak RSS {r['peak_rss_MB']:.0f} MB | "
             f"f1 {r['first_frequency_Hz']:.2f} Hz, "
             f"robust σvM {r['robust_von_mises_MPa']:.2f} MPa | load average now {os.getloadavg()[0]:.1f}",

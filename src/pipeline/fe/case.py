@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import logging
 import time
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import numpy as np
@@ -18,7 +19,7 @@ import pandas as pd
 from pipeline.fe import boundary, dynamics, export, loads, protocols, statistics, superposition
 from pipeline.fe import model as fe_model
 from pipeline.fe.solver import no_hugepage_advice, one_blas_thread
-from pipeline.fe.strain_stress import equivalent_strain, principal_strains
+from pipeline.fe.strain_stress import StrainHistory, equivalent_strain, principal_strains
 from pipeline.io import write_csv, write_json
 
 log = logging.getLogger(__name__)
@@ -185,7 +186,12 @@ def critical_volume_site_mm(values: np.ndarray, model: fe_model.FEModel, thresho
 
 @no_hugepage_advice()
 def evaluate(
-    model: fe_model.FEModel, u_unit_mm: np.ndarray, response: dynamics.Response, load: loads.LoadHistory, settings: dict
+    model: fe_model.FEModel,
+    u_unit_mm: np.ndarray,
+    response: dynamics.Response,
+    load: loads.LoadHistory,
+    settings: dict,
+    strains: StrainHistory | None = None,
 ):
     """Histories, peaks and the static comparison of a solved case.
 
@@ -197,6 +203,8 @@ def evaluate(
         the resampled grid.
     settings : dict
         The ``fe`` config block (``robust``, ``regions``, ``fracture``).
+    strains : StrainHistory, optional
+        ``response.element_strains(model.strain_op)`` if already at hand.
 
     Returns
     -------
@@ -208,12 +216,13 @@ def evaluate(
     strains : ndarray, shape (n_elements, n_times, 6)
     """
     with one_blas_thread():
-        return _evaluate(model, u_unit_mm, response, load, settings)
+        return _evaluate(model, u_unit_mm, response, load, settings, strains)
 
 
-def _evaluate(model, u_unit_mm, response, load, settings):
+def _evaluate(model, u_unit_mm, response, load, settings, strains):
     t_s = response.t_s
-    strains = response.element_strains(model.strain_op)
+    if strains is None:
+        strains = response.element_strains(model.strain_op)
     eq = equivalent_strain(strains, model.nu)
     vm = eq * model.E_MPa[:, None]
     eligible = model.robust_elements(settings["robust"]["end_margin_mm"])
@@ -385,7 +394,7 @@ def _run_case(model, unit, site, axes, settings, load_protocol, case, grf_csv, f
     model = model.redirected(boundary.load_direction(axes, phi_arm_deg, settings["load_plane"]))
     history_in = loads.load_history(*loads.read_grf(grf_csv), settings["dt_s"], settings["end_fraction_of_peak"])
     u_unit, response = case_response(model, unit, history_in, settings)
-    summary, history, strains = evaluate(model, u_unit, response, history_in, settings)
+    summary, history = evaluate_and_write(model, u_unit, response, history_in, settings, files)
     if not summary["validity"]["linear"]:
         log.warning(
             "%s, phi %g: beyond the small-displacement linear-elastic range (%s); a fracture verdict is an "
@@ -403,10 +412,43 @@ def _run_case(model, unit, site, axes, settings, load_protocol, case, grf_csv, f
         method=settings["method"],
         element_order=settings["element_order"],
     )
-    write_case_files(model, u_unit, response, summary, strains, history_in, settings, files)
     write_csv(files["history"], history)
     write_json(files["summary"], summary)
     return summary
+
+
+@no_hugepage_advice()
+def evaluate_and_write(
+    model: fe_model.FEModel,
+    u_unit_mm: np.ndarray,
+    response: dynamics.Response,
+    load: loads.LoadHistory,
+    settings: dict,
+    files: dict,
+) -> tuple[dict, pd.DataFrame]:
+    """:func:`evaluate` and :func:`write_case_files` of a solved case, the files that need no peak written on a
+    thread beside the evaluation.
+
+    The static field, the frames, the series and the deck depend on the response alone, only ``peaks`` on the
+    evaluation's peak steps: at 206k 10-node tets the evaluation (7–9 s) and those files (5.5–8.6 s) overlap.
+    numpy's products, zlib and the file writes release the GIL. The files are byte-identical to
+    :func:`write_case_files`'.
+
+    Returns
+    -------
+    summary : dict
+    history : pandas.DataFrame
+        As :func:`evaluate`.
+    """
+    strains = response.element_strains(model.strain_op)
+    with ThreadPoolExecutor(1) as pool:
+        written = pool.submit(
+            _write_response_files, model, load.peak_N * u_unit_mm, response, strains, load, settings, files
+        )
+        summary, history, _ = evaluate(model, u_unit_mm, response, load, settings, strains)
+        _write_peaks(model, response, summary, strains, settings, files)
+        written.result()
+    return summary, history
 
 
 @no_hugepage_advice()
@@ -422,33 +464,19 @@ def write_case_files(
 ) -> None:
     """The ParaView files and the deck of an evaluated case (``static``, ``peaks``, ``series``, ``frames``,
     ``inp`` of ``files``): static and peak fields, one VTU frame every ``export_every_n_steps``."""
+    _write_response_files(model, summary["peak_grf_N"] * u_unit_mm, response, strains, load, settings, files)
+    _write_peaks(model, response, summary, strains, settings, files)
+
+
+def _write_response_files(model, static_u_mm, response, strains, load, settings, files) -> None:
+    """``static`` (displacement ``static_u_mm``), ``frames``, ``series`` and ``inp`` of :func:`write_case_files`."""
     points, tets = model.basis.mesh.p.T, model.basis.mesh.t.T
-    static_u = summary["peak_grf_N"] * u_unit_mm
     export.write_vtu(
         files["static"],
         points,
         tets,
-        _vertex_fields(model, static_u),
-        element_fields((model.strain_op @ static_u).reshape(-1, 6), model),
-    )
-    vm_step, eq_step = (
-        peak["step"] if peak["robust_step"] is None else peak["robust_step"]
-        for peak in (summary["von_mises"], summary["equiv_strain"])
-    )
-    at_vm, at_eq = element_fields(strains[:, vm_step], model), element_fields(strains[:, eq_step], model)
-    export.write_vtu(
-        files["peaks"],
-        points,
-        tets,
-        _vertex_fields(model, response.displacement_mm(vm_step)),
-        {
-            "von_mises_MPa": at_vm["von_mises_MPa"],
-            "equiv_strain": at_eq["equiv_strain"],
-            "max_principal_strain": at_eq["max_principal_strain"],
-            "min_principal_strain": at_eq["min_principal_strain"],
-            "E_MPa": model.E_MPa,
-            "excluded_from_robust": (~model.robust_elements(settings["robust"]["end_margin_mm"])).astype(np.uint8),
-        },
+        _vertex_fields(model, static_u_mm),
+        element_fields((model.strain_op @ static_u_mm).reshape(-1, 6), model),
     )
     frames = []
     frames_path = Path(files["frames"])
@@ -471,4 +499,28 @@ def write_case_files(
         rayleigh_alpha_per_s=rayleigh["alpha_per_s"],
         rayleigh_beta_s=rayleigh["beta_s"],
         output_every=settings["export_every_n_steps"],
+    )
+
+
+def _write_peaks(model, response, summary, strains, settings, files) -> None:
+    """``peaks`` of :func:`write_case_files`: the fields at the (robust) peak steps of ``summary``."""
+    points, tets = model.basis.mesh.p.T, model.basis.mesh.t.T
+    vm_step, eq_step = (
+        peak["step"] if peak["robust_step"] is None else peak["robust_step"]
+        for peak in (summary["von_mises"], summary["equiv_strain"])
+    )
+    at_vm, at_eq = element_fields(strains[:, vm_step], model), element_fields(strains[:, eq_step], model)
+    export.write_vtu(
+        files["peaks"],
+        points,
+        tets,
+        _vertex_fields(model, response.displacement_mm(vm_step)),
+        {
+            "von_mises_MPa": at_vm["von_mises_MPa"],
+            "equiv_strain": at_eq["equiv_strain"],
+            "max_principal_strain": at_eq["max_principal_strain"],
+            "min_principal_strain": at_eq["min_principal_strain"],
+            "E_MPa": model.E_MPa,
+            "excluded_from_robust": (~model.robust_elements(settings["robust"]["end_margin_mm"])).astype(np.uint8),
+        },
     )
