@@ -18,6 +18,7 @@ from functools import cache
 
 import numpy as np
 import pytest
+from scipy import ndimage as ndi
 
 from pipeline.ct.phantom import forearm_phantom
 from pipeline.mesh.segmentation import (
@@ -236,3 +237,19 @@ def test_both_forearms_in_view_list_each_radius_and_a_pasted_one_is_segmented(ph
     left, right = np.zeros_like(truth), np.zeros_like(truth)
     left[:n], right[n:] = truth[:n], truth[n:]
     assert dice(masks[0], left) >= 0.98 and dice(masks[1], right) >= 0.98
+
+
+def test_a_cast_around_the_forearm_is_left_out_and_the_radius_found(caplog):
+    """A 4 mm shell at 700 HU (plaster) 2 mm outside the skin: before, auto took it for a long bone and stopped,
+    and with a seed its filled inside cost the radius 15 % of its volume (Dice 0.917)."""
+    p = forearm_phantom(0, fov_mm=130.0)
+    spacing = np.array([p.affine[0, 0], p.affine[1, 1], p.affine[2, 2]])
+    outside = ndi.distance_transform_edt(~ndi.binary_fill_holes(p.hu > -500), sampling=spacing)
+    shell = (outside > 2.0) & (outside <= 6.0)
+    hu = p.hu.copy()
+    hu[shell] = 700.0 + np.random.default_rng(0).normal(0.0, 20.0, shell.sum())
+    with caplog.at_level(logging.WARNING, logger="pipeline.mesh.segmentation"):
+        seg = segment_bone(hu, p.affine)
+    assert "left out 1 bright shell(s) enclosing the bones" in caplog.text
+    assert seg.selection["rule"] == "wider at the wrist"
+    assert dice(seg.mask, p.labels == 1) >= 0.99

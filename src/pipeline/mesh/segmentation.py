@@ -9,7 +9,8 @@ trabecular bone at 100–400 HU (``shared/notes/real-ct-facts.md``). A fixed
 (``method: threshold``, kept for comparison). The default ``method: whole_bone``:
 
 1. **Candidate bone** — hysteresis threshold of the lightly smoothed HU: voxels
-   ≥ ``low_hu`` connected to voxels ≥ ``threshold_hu`` (cortex).
+   ≥ ``low_hu`` connected to voxels ≥ ``threshold_hu`` (cortex); a bright shell
+   that encloses other bones (a cast) is left out (:func:`without_enclosures`).
 2. **Outer boundary at the local half maximum** — a voxel is bone-edge if it is
    above the midpoint between the soft tissue (median HU just outside the
    candidate) and the brightest bone within ``local_max_mm``; so the boundary
@@ -257,6 +258,49 @@ def fill_solid(mask: np.ndarray) -> np.ndarray:
     return _fill_from_border(filled, ndi.generate_binary_structure(3, 1), every_face)
 
 
+def without_enclosures(
+    candidate: np.ndarray, affine: np.ndarray, min_mm3: float = 1000.0, enclosed_fraction: float = 0.5
+) -> tuple[np.ndarray, list[float]]:
+    """Bone candidates without the bright shells that enclose other bones (a plaster cast, a splint).
+
+    No bone holds another inside it, slice by slice; a cast around the forearm holds both its bones. A
+    component of at least ``min_mm3`` is left out when, filled (:func:`fill_solid`), it contains at least
+    ``enclosed_fraction`` of another such component (the capitulum's tip in the radial head's cup is a
+    small part of the humerus).
+
+    Returns
+    -------
+    candidate : numpy.ndarray of bool
+        Without the enclosures.
+    volumes_mm3 : list of float
+        The enclosures left out.
+
+    Examples
+    --------
+    >>> shell = np.zeros((30, 30, 20), bool)
+    >>> shell[2:28, 2:28] = True
+    >>> shell[5:25, 5:25] = False        # a tube (the cast) ...
+    >>> shell[10:14, 10:14, 2:18] = True  # ... around a rod (the bone)
+    >>> kept, left_out = without_enclosures(shell, np.eye(4), min_mm3=100.0)
+    >>> int(kept.sum()), left_out
+    (256, [5520.0])
+    """
+    voxel_mm3 = voxel_volume_mm3(affine)
+    components, n = ndi.label(candidate)
+    sizes = np.bincount(components.ravel(), minlength=n + 1)
+    big = [c for c in range(1, n + 1) if sizes[c] * voxel_mm3 >= min_mm3]
+    enclosing = []
+    for c in big:
+        box = bounding_box(components == c, margin=0)
+        inside = components[box][fill_solid(components[box] == c)]
+        held = np.bincount(inside, minlength=n + 1)
+        if any(held[d] >= enclosed_fraction * sizes[d] for d in big if d != c):
+            enclosing.append(c)
+    if not enclosing:
+        return candidate, []
+    return candidate & ~np.isin(components, enclosing), [float(sizes[c] * voxel_mm3) for c in enclosing]
+
+
 def clean_topology(mask: np.ndarray, closing_iterations: int, opening_iterations: int) -> np.ndarray:
     """Close pinholes, cut thin spurs, fill, and keep the largest 6-connected piece.
 
@@ -445,7 +489,13 @@ def whole_bone_labels(
     """
     spacing = voxel_spacing_mm(affine)
     hs = ndi.gaussian_filter(hu.astype(np.float32), smoothing_mm / spacing)
-    candidate = apply_hysteresis_threshold(hs, low_hu, threshold_hu)
+    candidate, enclosures = without_enclosures(apply_hysteresis_threshold(hs, low_hu, threshold_hu), affine)
+    if enclosures:
+        log.warning(
+            "left out %d bright shell(s) enclosing the bones (%s cm³: a cast or splint?), not bone",
+            len(enclosures),
+            ", ".join(f"{v / 1000:.0f}" for v in enclosures),
+        )
     if not candidate.any():
         return np.zeros(hu.shape, np.int32), {"soft_tissue_hu": None, "markers": 0}
     half, strict, soft = _edge_levels(hs, candidate, spacing, local_max_mm, thin_shell_correction)
