@@ -11,7 +11,7 @@
   the dense arrays, ``np.linalg.eigvalsh`` and numpy's stable sort; the row-wise (per-step) statistics and
   ``case.step_statistics`` against the one-step functions;
 - the solver's single-precision smoother copy of K in its space-filling-curve numbering, and the threaded
-  products, against K itself;
+  products, against K itself; the modes with glibc's large blocks reused against those without;
 - the VTU writer (geometry encoded once per mesh, fields stored) against meshio's writer, read back by meshio.
 """
 
@@ -126,6 +126,25 @@ def test_two_level_solver_matches_cholmod_and_arpack(tube):
     # a ringing response: mode-shape errors (≈ √ of the 1e-6 eigenvalue tolerance) show, far below truncation's 0.5 %
     assert relative(eq_iterative, eq_direct) < 1e-4
     assert relative(iterative.max_displacement_mm(), direct.max_displacement_mm()) < 1e-6
+
+
+def test_modes_with_reused_heap_blocks_equal_those_without(tube):
+    system = dynamics._system(tube, "iterative")
+    with solver.one_blas_thread():
+        values, vectors = system.modes(6)  # the solver's path: inside solver.reused_heap_blocks
+        plain_values, plain_vectors = type(system).modes.__wrapped__(system, 6)  # the same without it
+    np.testing.assert_array_equal(values, plain_values)
+    np.testing.assert_array_equal(vectors, plain_vectors)
+
+
+def test_reused_heap_blocks_serve_large_arrays_and_leave_allocation_working():
+    with solver.reused_heap_blocks():
+        blocks = [np.full((5_000_000,), float(k)) for k in range(3)]  # 40 MB each: above glibc's mmap threshold
+        del blocks[1]
+        again = np.arange(5_000_000, dtype=float)  # may reuse the freed block
+        assert again[-1] == 4_999_999.0 and blocks[1][0] == 2.0
+    after = np.ones(5_000_000)
+    assert after.sum() == 5_000_000.0
 
 
 def test_load_directions_solved_together_equal_one_solve_each(tube):

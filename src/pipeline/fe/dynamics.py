@@ -43,6 +43,7 @@ from pipeline.fe.solver import (
     lobpcg_lowest,
     no_hugepage_advice,
     one_blas_thread,
+    reused_heap_blocks,
     spatial_order,
 )
 from pipeline.fe.strain_stress import StrainHistory, in_chunks
@@ -171,6 +172,7 @@ class _TwoLevelSystem:
     def solve(self, B: np.ndarray) -> np.ndarray:
         return self.solver.solve(B)
 
+    @reused_heap_blocks()
     def modes(self, n_modes: int) -> tuple[np.ndarray, np.ndarray]:
         """LOBPCG on the 10-node K, M from the 4-node modes (≈ 6 % stiffer) interpolated onto all nodes."""
         solver = self.solver

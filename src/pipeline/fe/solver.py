@@ -16,6 +16,8 @@ two-level preconditioner and :func:`lobpcg_lowest` finds the lowest modes
 from __future__ import annotations
 
 import contextlib
+import ctypes
+import ctypes.util
 import math
 from collections.abc import Callable, Iterator
 from concurrent.futures import ThreadPoolExecutor
@@ -91,6 +93,46 @@ def no_hugepage_advice() -> Iterator[None]:
         yield
     finally:
         _set_madvise_hugepage(previous)
+
+
+#: glibc's mallopt parameters (malloc.h) and their defaults
+_M_TRIM_THRESHOLD, _M_MMAP_MAX = -1, -4
+_DEFAULT_TRIM_THRESHOLD, _DEFAULT_MMAP_MAX = 128 * 1024, 65536
+
+
+def _glibc() -> ctypes.CDLL | None:
+    """The C library if it is glibc (has ``mallopt`` and ``malloc_trim``), else None."""
+    try:
+        libc = ctypes.CDLL(ctypes.util.find_library("c") or "libc.so.6")
+        return libc if hasattr(libc, "mallopt") and hasattr(libc, "malloc_trim") else None
+    except OSError:
+        return None
+
+
+@contextlib.contextmanager
+def reused_heap_blocks() -> Iterator[None]:
+    """Run a block with glibc serving large arrays from its heap instead of fresh ``mmap`` pages.
+
+    glibc maps every allocation above 32 MB afresh and unmaps it when freed, so each new (n × 16) block
+    of LOBPCG (120 MB at 206k tets, a dozen per iteration) is faulted in and zeroed by the kernel page by
+    page. With ``mmap`` off and no trimming the freed blocks are handed out again as they are; at the
+    end the defaults are restored and the free heap is returned to the system (``malloc_trim``). The
+    arithmetic is the same: the 206k modes came out bit-identical in 22.5 s against 24.3 s (CPU 31.7 s
+    against 35.5 s), peak RSS 4.95 and 4.96 GB (docs/decisions.md, "FE at 200k elements", fourth pass).
+    Elsewhere than glibc a no-op.
+    """
+    libc = _glibc()
+    if libc is None:
+        yield
+        return
+    libc.mallopt(_M_MMAP_MAX, 0)
+    libc.mallopt(_M_TRIM_THRESHOLD, 2**31 - 1)
+    try:
+        yield
+    finally:
+        libc.mallopt(_M_MMAP_MAX, _DEFAULT_MMAP_MAX)
+        libc.mallopt(_M_TRIM_THRESHOLD, _DEFAULT_TRIM_THRESHOLD)
+        libc.malloc_trim(0)
 
 
 #: worker threads for sparse products with a block of vectors (scipy's sparse kernels release the GIL)
