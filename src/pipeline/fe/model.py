@@ -18,7 +18,7 @@ from skfem import Basis, MeshTet
 
 from pipeline.fe import boundary, elasticity
 from pipeline.fe.errors import FEInputError
-from pipeline.fe.solver import no_hugepage_advice
+from pipeline.fe.solver import no_hugepage_advice, reused_heap_blocks
 from pipeline.units import DENSITY_T_MM3_PER_KG_M3
 
 
@@ -147,6 +147,7 @@ def check_materials(E_MPa: np.ndarray, nu: np.ndarray, density_kg_m3: np.ndarray
 
 
 @no_hugepage_advice()
+@reused_heap_blocks()
 def build_model(
     points_mm: np.ndarray,
     tets: np.ndarray,

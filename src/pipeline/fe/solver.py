@@ -119,6 +119,8 @@ def reused_heap_blocks() -> Iterator[None]:
     end the defaults are restored and the free heap is returned to the system (``malloc_trim``). The
     arithmetic is the same: the 206k modes came out bit-identical in 22.5 s against 24.3 s (CPU 31.7 s
     against 35.5 s), peak RSS 4.95 and 4.96 GB (docs/decisions.md, "FE at 200k elements", fourth pass).
+    Also around the model assembly (its temporaries of the 20.6 M node pairs; 12.9–14.6 → 11.0 s); not around
+    the evaluation, whose threads allocate in glibc's other arenas (post-processing and files 9.1–9.7 → 13.1 s).
     Elsewhere than glibc a no-op.
     """
     libc = _glibc()
