@@ -301,6 +301,9 @@ def test_smoother_copy_in_curve_order_and_threaded_products_equal_K(tube):
         column = x[:, :1].astype(matrix.dtype)
         out = np.full(column.shape, np.nan, dtype=matrix.dtype)
         np.testing.assert_array_equal(solver.RowSplit(matrix, threads=2).product(column, out=out), matrix @ column)
+    strided = np.zeros((K.shape[0], 6))[:, ::2]  # the kernels would write into a copy of it: refused
+    with pytest.raises(ValueError, match="out must be C-contiguous"):
+        split.product(x, out=strided)
 
 
 def test_v_cycle_work_arrays_carry_nothing_from_one_application_to_the_next(tube):

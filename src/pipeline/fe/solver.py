@@ -189,6 +189,11 @@ class RowSplit:
             return out
         if out is None:
             out = np.zeros((self.shape[0],) + X.shape[1:], dtype=X.dtype)
+        elif not out.flags.c_contiguous or out.shape != (self.shape[0],) + X.shape[1:] or out.dtype != X.dtype:
+            # the kernels write through out's raveled rows: a strided ``out`` would get a copy, and no result
+            raise ValueError(
+                f"RowSplit.product: out must be C-contiguous {X.dtype} of shape {(self.shape[0],) + X.shape[1:]}"
+            )
         else:
             out.fill(0.0)
         X = np.ascontiguousarray(X)
