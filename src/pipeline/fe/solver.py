@@ -303,10 +303,10 @@ class TwoLevelSolver:
         prolongation.eliminate_zeros()
         self.prolongation = prolongation
         self.restriction = prolongation.T.tocsr()
-        self.coarse_matrix = self.galerkin(K) if coarse_matrix is None else sp.csr_matrix(coarse_matrix)
-        # CHOLMOD releases the GIL: the coarse factorisation (3–4 s at 206k tets) runs beside the rest of the set-up
+        # scipy's sparse products and CHOLMOD release the GIL: the Galerkin product and the coarse factorisation
+        # (2.4 s and 3–4 s at 206k tets) run beside the rest of the set-up
         with ThreadPoolExecutor(1) as pool:
-            coarse_factor = pool.submit(factorize, self.coarse_matrix)
+            coarse_factor = pool.submit(self._coarse_level, K, coarse_matrix)
             #: DOF of each row of the smoother's numbering
             self.order = (3 * node_order[:, None] + np.arange(3)).ravel()
             self.inverse_order = np.empty_like(self.order)
@@ -327,13 +327,18 @@ class TwoLevelSolver:
             # a few Lanczos steps underestimate λmax (15 steps: 2.88 of 2.91 converged at 250k DOFs); Chebyshev
             # must not: too small an upper bound cost 25 PCG iterations, a generous margin 1–2
             self.lambda_max = 1.25 * self._largest_jacobi_eigenvalue()
-            self.coarse_solve = coarse_factor.result()
+            self.coarse_matrix, self.coarse_solve = coarse_factor.result()
         self.iterations: list[int] = []
         self._workspace: dict[str, np.ndarray] = {}
 
     @property
     def shape(self) -> tuple[int, int]:
         return self.matrix.shape
+
+    def _coarse_level(self, K: sp.csr_matrix, coarse_matrix: sp.spmatrix | None):
+        """The coarse matrix (default :meth:`galerkin` of ``K``) and its Cholesky solve."""
+        coarse = self.galerkin(K) if coarse_matrix is None else sp.csr_matrix(coarse_matrix)
+        return coarse, factorize(coarse)
 
     def galerkin(self, matrix: sp.spmatrix) -> sp.csr_matrix:
         """Pᵀ A P: a fine-level matrix on the coarse space (zero rows and columns of A at constrained DOFs do not
