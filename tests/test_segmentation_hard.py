@@ -27,6 +27,7 @@ from pipeline.mesh.segmentation import (
     _select_label,
     dice,
     mask_length_mm,
+    neighbour_at_ends,
     principal_axis,
     segment_bone,
 )
@@ -233,10 +234,15 @@ def test_both_forearms_in_view_list_each_radius_and_a_pasted_one_is_segmented(ph
     assert "\n" not in str(err.value)
     centroids = re.findall(r"\[(-?[\d.]+), (-?[\d.]+), (-?[\d.]+)\]", str(err.value))
     assert len(centroids) == 2
-    masks = [segment_bone(hu, affine, seed_mm=[float(x) for x in c]).mask for c in centroids]
+    segs = [segment_bone(hu, affine, seed_mm=[float(x) for x in c]) for c in centroids]
     left, right = np.zeros_like(truth), np.zeros_like(truth)
     left[:n], right[n:] = truth[:n], truth[n:]
-    assert dice(masks[0], left) >= 0.98 and dice(masks[1], right) >= 0.98
+    assert dice(segs[0].mask, left) >= 0.98 and dice(segs[1].mask, right) >= 0.98
+    # each radius' neighbour is its own arm's ulna, on its side of the boundary between the two halves
+    boundary_x = affine[0, 3] + (n - 0.5) * affine[0, 0]
+    for seg, on_left in zip(segs, (True, False)):
+        for end in neighbour_at_ends(seg.labels, seg.target, affine)["ends"]:
+            assert (end["neighbour_centroid_mm"][0] < boundary_x) == on_left
 
 
 def test_a_cast_around_the_forearm_is_left_out_and_the_radius_found(caplog):

@@ -826,7 +826,7 @@ def neighbour_at_ends(
     min_elongation: float = 3.0,
     band_fraction: float = END_BAND_FRACTION,
 ) -> dict | None:
-    """Where the other long bone lies at each end of the target bone: the ulna beside the radius.
+    """Where the nearest other long bone lies at each end of the target bone: the ulna beside the radius.
 
     At the wrist the ulnar head sits in the radius' ulnar notch whatever the forearm's pronation and side, so
     the direction from the ulna to the radius there is the radius' lateral direction, also on a scan that shows
@@ -866,10 +866,12 @@ def neighbour_at_ends(
     candidates = [label for _, label in long_bones_of(labels, affine, min_elongation) if label != target]
     if not candidates:
         return None
-    neighbour = candidates[0]
+    centroid, axis = principal_axis(labels == target, affine)
+    # the bone beside it, as a forearm pairs them (:func:`_forearm_pairs`): with both forearms in view the
+    # longest other bone may be the other arm's ulna
+    neighbour = min(candidates, key=lambda x: float(np.linalg.norm(principal_axis(labels == x, affine)[0] - centroid)))
     own = mask_points_mm(labels == target, affine)
     other = mask_points_mm(labels == neighbour, affine)
-    centroid, axis = principal_axis(labels == target, affine)
     s_own, s_other = (own - centroid) @ axis, (other - centroid) @ axis
     band = band_fraction * float(s_own.max() - s_own.min())
     voxel_mm3 = voxel_volume_mm3(affine)
