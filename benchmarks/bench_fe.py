@@ -40,7 +40,7 @@ from pathlib import Path
 import numpy as np
 
 from pipeline.config import validate_config
-from pipeline.fe import case, dynamics, geometry, loads
+from pipeline.fe import case, dynamics, geometry, loads, solver
 from pipeline.fe import model as fe_model
 
 FE_SCHEMA = "config/schemas/fe.schema.yaml"
@@ -115,22 +115,24 @@ def one_size(n_tets: int, element_order: int, method: str, outputs: bool) -> dic
     if method != "auto":
         dynamics.DIRECT_MAX_FREE_DOFS = 0 if method == "iterative" else 10**12
     start, cpu_start = time.perf_counter(), time.process_time()
-    model = fe_model.build_model(
-        **arrays,
-        element_order=element_order,
-        fixed_length_mm=settings["fixed_length_mm"],
-        load_length_mm=settings["load_length_mm"],
-        phi_arm_deg=30.0,
-    )
-    built = time.perf_counter()
-    u_unit, response, frequencies = dynamics.solve(model, history.t_s, history.force_N, settings)
-    solved = time.perf_counter()
-    if outputs:  # the files written beside the evaluation, as the workflow does (case.evaluate_and_write)
-        with tempfile.TemporaryDirectory() as work:
-            files = {key: Path(work) / name for key, name in CASE_FILES.items()}
-            summary, _ = case.evaluate_and_write(model, u_unit, response, history, settings, files)
-    else:
-        summary, _, _ = case.evaluate(model, u_unit, response, history, settings)
+    # one heap for the whole case, as the workflow's FE job has it (case.run_protocol)
+    with solver.reused_heap_blocks():
+        model = fe_model.build_model(
+            **arrays,
+            element_order=element_order,
+            fixed_length_mm=settings["fixed_length_mm"],
+            load_length_mm=settings["load_length_mm"],
+            phi_arm_deg=30.0,
+        )
+        built = time.perf_counter()
+        u_unit, response, frequencies = dynamics.solve(model, history.t_s, history.force_N, settings)
+        solved = time.perf_counter()
+        if outputs:  # the files written beside the evaluation, as the workflow does (case.evaluate_and_write)
+            with tempfile.TemporaryDirectory() as work:
+                files = {key: Path(work) / name for key, name in CASE_FILES.items()}
+                summary, _ = case.evaluate_and_write(model, u_unit, response, history, settings, files)
+        else:
+            summary, _, _ = case.evaluate(model, u_unit, response, history, settings)
     written = time.perf_counter()
     phases = getattr(dynamics, "PHASE_TIMES", {})
     return {

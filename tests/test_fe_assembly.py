@@ -17,6 +17,7 @@
 
 from __future__ import annotations
 
+import ctypes
 import dataclasses
 
 import meshio
@@ -135,6 +136,28 @@ def test_modes_with_reused_heap_blocks_equal_those_without(tube):
         plain_values, plain_vectors = type(system).modes.__wrapped__(system, 6)  # the same without it
     np.testing.assert_array_equal(values, plain_values)
     np.testing.assert_array_equal(vectors, plain_vectors)
+
+
+def _own_mapping(array: np.ndarray) -> bool:
+    """Whether glibc gave ``array``'s buffer a mapping of its own (mmap) rather than a chunk of its heap.
+
+    glibc's chunk header, the word before the pointer malloc returns (numpy's data pointer for a large
+    array), carries the IS_MMAPPED bit (2).
+    """
+    return bool(ctypes.c_size_t.from_address(array.__array_interface__["data"][0] - 8).value & 2)
+
+
+@pytest.mark.skipif(solver._glibc() is None, reason="glibc's heap")
+def test_reused_heap_blocks_nest_and_the_outermost_restores_the_defaults():
+    """A block inside another (a phase inside a whole FE job) leaves the heap policy on for the rest of the job."""
+    assert _own_mapping(np.ones(8_000_000))  # 64 MB: above glibc's largest mmap threshold (32 MB)
+    with solver.reused_heap_blocks():
+        with solver.reused_heap_blocks():
+            inner = np.ones(8_000_000)
+        after_inner = np.ones(8_000_000)
+        assert not _own_mapping(inner) and not _own_mapping(after_inner)
+        del inner, after_inner
+    assert _own_mapping(np.ones(8_000_000))
 
 
 def test_reused_heap_blocks_serve_large_arrays_and_leave_allocation_working():
@@ -322,6 +345,17 @@ def test_v_cycle_work_arrays_carry_nothing_from_one_application_to_the_next(tube
     block = reused.mask(rng.standard_normal((tube.basis.N, 6)))
     for R in (block, block[:, 2].copy(), block[:, :3].copy(), 2.0 * block):
         np.testing.assert_array_equal(reused.precondition(R), two_level().precondition(R))
+    # LOBPCG's way: the work arrays released after each block, the same V-cycle
+    assert reused._workspace
+    np.testing.assert_array_equal(reused.precondition(block, keep_workspace=False), two_level().precondition(block))
+    assert not reused._workspace
+
+
+def test_model_stiffness_assembled_beside_the_rest_is_the_serial_one(tube):
+    """build_model assembles K on a thread beside M and the rest: the same matrix to the bit."""
+    serial = elasticity.stiffness_matrix(tube.basis, tube.E_MPa, tube.nu)
+    for name in ("data", "indices", "indptr"):
+        np.testing.assert_array_equal(getattr(tube.K, name), getattr(serial, name))
 
 
 def test_chunked_strain_and_displacement_maxima_equal_the_dense_evaluation(tube, monkeypatch):

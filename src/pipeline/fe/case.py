@@ -18,7 +18,7 @@ import pandas as pd
 
 from pipeline.fe import boundary, dynamics, export, loads, protocols, statistics, superposition
 from pipeline.fe import model as fe_model
-from pipeline.fe.solver import no_hugepage_advice, one_blas_thread
+from pipeline.fe.solver import no_hugepage_advice, one_blas_thread, reused_heap_blocks
 from pipeline.fe.strain_stress import StrainHistory, equivalent_strain, principal_strains
 from pipeline.io import write_csv, write_json
 
@@ -298,6 +298,7 @@ def _vertex_fields(model: fe_model.FEModel, u_mm: np.ndarray) -> dict:
 CASE_OUTPUTS = ("summary", "history", "static", "peaks", "series", "frames", "inp")
 
 
+@reused_heap_blocks()
 def run_protocol(
     mesh_vtu: str,
     bone_axes_json: str,
@@ -418,6 +419,7 @@ def _run_case(model, unit, site, axes, settings, load_protocol, case, grf_csv, f
 
 
 @no_hugepage_advice()
+@reused_heap_blocks()
 def evaluate_and_write(
     model: fe_model.FEModel,
     u_unit_mm: np.ndarray,

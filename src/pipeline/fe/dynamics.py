@@ -24,6 +24,7 @@ share the factorisation or the preconditioner and the modes
 
 from __future__ import annotations
 
+import functools
 import logging
 import time
 from collections.abc import Callable
@@ -189,7 +190,9 @@ class _TwoLevelSystem:
             tol=1e-4,  # only a start for LOBPCG, 6 % off the 10-node modes: 34 solves instead of 43 (206k tets)
         )
         M = _MaskedProduct(self.M, solver)
-        return lobpcg_lowest(solver, M, solver.precondition, solver.prolongation @ coarse_phi, n_modes)
+        # the V-cycle's work arrays are released after each block: its update's new blocks take their place
+        precondition = functools.partial(solver.precondition, keep_workspace=False)
+        return lobpcg_lowest(solver, M, precondition, solver.prolongation @ coarse_phi, n_modes)
 
 
 class _MaskedProduct:

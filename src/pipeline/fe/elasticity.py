@@ -205,7 +205,7 @@ def _node_pair_pattern(basis: Basis) -> tuple[np.ndarray, np.ndarray, np.ndarray
 _PATTERNS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
 
 
-def _pattern(basis: Basis) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+def node_pair_pattern(basis: Basis) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     if basis not in _PATTERNS:
         _PATTERNS[basis] = _node_pair_pattern(basis)
     return _PATTERNS[basis]
@@ -233,7 +233,7 @@ def stiffness_matrix(basis: Basis, E_MPa: np.ndarray, nu: np.ndarray) -> sp.csr_
     """
     lam, mu = lame_parameters(E_MPa, nu)
     R = _stiffness_reference(element_order_of(basis))
-    indptr, indices, position, transpose = _pattern(basis)
+    indptr, indices, position, transpose = node_pair_pattern(basis)
     gradients, volume = _all_gradients(basis.mesh)
     dot = np.einsum("ekd,eld->ekl", gradients, gradients).reshape(-1, 16)
     data = np.empty((indices.size, 3, 3))
@@ -274,7 +274,7 @@ def mass_matrix(basis: Basis, density_t_mm3: np.ndarray) -> sp.csr_matrix:
     y, z (nodes numbered alike); the reference integral is exact (degree 2p).
     """
     Mref = _mass_reference(element_order_of(basis)).reshape(-1, 1)
-    indptr, indices, position, _ = _pattern(basis)
+    indptr, indices, position, _ = node_pair_pattern(basis)
     _, volume = _all_gradients(basis.mesh)
     data = _scatter_add(position, Mref * (np.asarray(density_t_mm3, dtype=float) * volume), indices.size)
     return _kron_identity3(data, indices, indptr)

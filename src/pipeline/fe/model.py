@@ -8,6 +8,7 @@ takes plain arrays, so it serves both the real mesh and test geometries.
 from __future__ import annotations
 
 import json
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
@@ -212,45 +213,50 @@ def build_model(
         np.ascontiguousarray(np.asarray(tets, dtype=np.int64).T),
     )
     basis = elasticity.vector_basis(mesh, element_order)
-    density_t_mm3 = np.asarray(density_kg_m3, dtype=float) * DENSITY_T_MM3_PER_KG_M3
-    fixed = boundary.fixed_dofs(basis, axes, fixed_length_mm, fixed_from_mm, fixed_key)
-    length_mm = float(axes["length_mm"])
-    if load_faces is None:
-        patches = [(boundary.load_facets(mesh, axes, load_length_mm), 1.0)]
-        load_range_mm = (length_mm - load_length_mm, length_mm)
-    else:
-        patches = [(boundary.facets_of_faces(mesh, faces), float(share)) for faces, share in load_faces]
-        if load_range_mm is None:
-            s_loaded = boundary.axial_coordinate_mm(
-                np.asarray(points_mm)[np.concatenate([np.asarray(f).ravel() for f, _ in load_faces])], axes
-            )
-            load_range_mm = (float(s_loaded.min()), float(s_loaded.max()))
-    facets = np.concatenate([f for f, _ in patches])
-    direction = boundary.load_direction(axes, phi_arm_deg, load_plane)
-    centroids = mesh.p[:, mesh.t].mean(axis=1).T
-    return FEModel(
-        basis=basis,
-        E_MPa=np.asarray(E_MPa, dtype=float),
-        nu=np.asarray(nu, dtype=float),
-        density_t_mm3=density_t_mm3,
-        K=elasticity.stiffness_matrix(basis, E_MPa, nu),
-        M=elasticity.mass_matrix(basis, density_t_mm3),
-        fixed=fixed,
-        free=_complement(fixed, basis.N),
-        load_unit_N=boundary.patch_load_vector(basis, patches, direction),
-        direction=direction,
-        load_facets=facets,
-        axial_mm=boundary.axial_coordinate_mm(centroids, axes),
-        length_mm=length_mm,
-        fixed_length_mm=float(fixed_length_mm),
-        load_length_mm=float(load_length_mm) if load_faces is None else float("nan"),
-        volumes_mm3=elasticity.element_volumes_mm3(basis),
-        strain_op=elasticity.strain_operator(basis),
-        fixed_end_mm=float(fixed_from_mm + fixed_length_mm),
-        load_range_mm=(float(load_range_mm[0]), float(load_range_mm[1])),
-        load_patches=tuple(patches),
-        modelled_length_mm=float(np.ptp(boundary.axial_coordinate_mm(mesh.p.T, axes))),
-    )
+    elasticity.node_pair_pattern(basis)  # once, for the stiffness and the mass on their two threads
+    # the stiffness (60 % of the assembly) on a thread beside the rest (numpy and BLAS release the GIL): 206k
+    # 10-node tets 11.7 -> 10.2 s, the same matrices to the bit
+    with ThreadPoolExecutor(1) as pool:
+        stiffness = pool.submit(elasticity.stiffness_matrix, basis, E_MPa, nu)
+        density_t_mm3 = np.asarray(density_kg_m3, dtype=float) * DENSITY_T_MM3_PER_KG_M3
+        fixed = boundary.fixed_dofs(basis, axes, fixed_length_mm, fixed_from_mm, fixed_key)
+        length_mm = float(axes["length_mm"])
+        if load_faces is None:
+            patches = [(boundary.load_facets(mesh, axes, load_length_mm), 1.0)]
+            load_range_mm = (length_mm - load_length_mm, length_mm)
+        else:
+            patches = [(boundary.facets_of_faces(mesh, faces), float(share)) for faces, share in load_faces]
+            if load_range_mm is None:
+                s_loaded = boundary.axial_coordinate_mm(
+                    np.asarray(points_mm)[np.concatenate([np.asarray(f).ravel() for f, _ in load_faces])], axes
+                )
+                load_range_mm = (float(s_loaded.min()), float(s_loaded.max()))
+        facets = np.concatenate([f for f, _ in patches])
+        direction = boundary.load_direction(axes, phi_arm_deg, load_plane)
+        centroids = mesh.p[:, mesh.t].mean(axis=1).T
+        return FEModel(
+            basis=basis,
+            E_MPa=np.asarray(E_MPa, dtype=float),
+            nu=np.asarray(nu, dtype=float),
+            density_t_mm3=density_t_mm3,
+            M=elasticity.mass_matrix(basis, density_t_mm3),
+            fixed=fixed,
+            free=_complement(fixed, basis.N),
+            load_unit_N=boundary.patch_load_vector(basis, patches, direction),
+            direction=direction,
+            load_facets=facets,
+            axial_mm=boundary.axial_coordinate_mm(centroids, axes),
+            length_mm=length_mm,
+            fixed_length_mm=float(fixed_length_mm),
+            load_length_mm=float(load_length_mm) if load_faces is None else float("nan"),
+            volumes_mm3=elasticity.element_volumes_mm3(basis),
+            strain_op=elasticity.strain_operator(basis),
+            fixed_end_mm=float(fixed_from_mm + fixed_length_mm),
+            load_range_mm=(float(load_range_mm[0]), float(load_range_mm[1])),
+            load_patches=tuple(patches),
+            modelled_length_mm=float(np.ptp(boundary.axial_coordinate_mm(mesh.p.T, axes))),
+            K=stiffness.result(),  # last: the arguments before it are computed meanwhile
+        )
 
 
 def _complement(indices: np.ndarray, n: int) -> np.ndarray:

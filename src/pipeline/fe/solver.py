@@ -19,6 +19,7 @@ import contextlib
 import ctypes
 import ctypes.util
 import math
+import threading
 from collections.abc import Callable, Iterator
 from concurrent.futures import ThreadPoolExecutor
 
@@ -109,6 +110,11 @@ def _glibc() -> ctypes.CDLL | None:
         return None
 
 
+#: depth of nested :func:`reused_heap_blocks` blocks (the outermost sets and restores glibc's parameters)
+_HEAP_REUSE_DEPTH = [0]
+_HEAP_REUSE_LOCK = threading.Lock()
+
+
 @contextlib.contextmanager
 def reused_heap_blocks() -> Iterator[None]:
     """Run a block with glibc serving large arrays from its heap instead of fresh ``mmap`` pages.
@@ -119,22 +125,34 @@ def reused_heap_blocks() -> Iterator[None]:
     end the defaults are restored and the free heap is returned to the system (``malloc_trim``). The
     arithmetic is the same: the 206k modes came out bit-identical in 22.5 s against 24.3 s (CPU 31.7 s
     against 35.5 s), peak RSS 4.95 and 4.96 GB (docs/decisions.md, "FE at 200k elements", fourth pass).
-    Also around the model assembly (its temporaries of the 20.6 M node pairs; 12.9–14.6 → 11.0 s); not around
-    the evaluation, whose threads allocate in glibc's other arenas (post-processing and files 9.1–9.7 → 13.1 s).
-    Elsewhere than glibc a no-op.
+
+    Blocks nest: only the outermost one sets and restores the parameters, so a block around a whole FE
+    job (:func:`pipeline.fe.case.run_protocol`) keeps the heap of one phase for the next. On a virtual
+    machine a page the process has not touched before can cost 20 µs to fault in (this machine beyond the
+    memory other processes freed just before: 4–8 s per GB); at 206k tets one case faulted 4.6 M pages
+    (18 GB) with the heap returned between phases and 1.8 M (7 GB, its peak 5 GB) with it kept, system time
+    23.6 → 15.8–17.0 s (docs/decisions.md, "Fifth pass"). Threads' allocations above glibc's 64 MB
+    thread-heap size fall back to the main heap. Elsewhere than glibc a no-op.
     """
     libc = _glibc()
     if libc is None:
         yield
         return
-    libc.mallopt(_M_MMAP_MAX, 0)
-    libc.mallopt(_M_TRIM_THRESHOLD, 2**31 - 1)
+    with _HEAP_REUSE_LOCK:
+        outermost = _HEAP_REUSE_DEPTH[0] == 0
+        _HEAP_REUSE_DEPTH[0] += 1
+        if outermost:
+            libc.mallopt(_M_MMAP_MAX, 0)
+            libc.mallopt(_M_TRIM_THRESHOLD, 2**31 - 1)
     try:
         yield
     finally:
-        libc.mallopt(_M_MMAP_MAX, _DEFAULT_MMAP_MAX)
-        libc.mallopt(_M_TRIM_THRESHOLD, _DEFAULT_TRIM_THRESHOLD)
-        libc.malloc_trim(0)
+        with _HEAP_REUSE_LOCK:
+            _HEAP_REUSE_DEPTH[0] -= 1
+            if outermost:
+                libc.mallopt(_M_MMAP_MAX, _DEFAULT_MMAP_MAX)
+                libc.mallopt(_M_TRIM_THRESHOLD, _DEFAULT_TRIM_THRESHOLD)
+                libc.malloc_trim(0)
 
 
 #: worker threads for sparse products with a block of vectors (scipy's sparse kernels release the GIL)
@@ -188,14 +206,12 @@ class RowSplit:
             out[...] = self.matrix @ X
             return out
         if out is None:
-            out = np.zeros((self.shape[0],) + X.shape[1:], dtype=X.dtype)
+            out = np.empty((self.shape[0],) + X.shape[1:], dtype=X.dtype)
         elif not out.flags.c_contiguous or out.shape != (self.shape[0],) + X.shape[1:] or out.dtype != X.dtype:
             # the kernels write through out's raveled rows: a strided ``out`` would get a copy, and no result
             raise ValueError(
                 f"RowSplit.product: out must be C-contiguous {X.dtype} of shape {(self.shape[0],) + X.shape[1:]}"
             )
-        else:
-            out.fill(0.0)
         X = np.ascontiguousarray(X)
 
         def run(part):
@@ -203,6 +219,10 @@ class RowSplit:
             # public product would return a new array for each part, to be copied into ``out`` (at 206k tets
             # 120 MB per block of 16 vectors, each fresh page zeroed by the kernel)
             r0, r1, block = part
+            # zeroed by a write, not np.zeros: the kernels add into ``out``, and adding into calloc's pages first
+            # maps the shared zero page, then copies it on the write; each copy flushes the other core's TLB
+            # (an interprocessor interrupt, costly in a virtual machine: 12 s against 0.7 s per 2 GB measured)
+            out[r0:r1].fill(0.0)
             if X.ndim == 1 or X.shape[1] == 1:
                 # one vector, also as an (n, 1) block (the PCG's): scipy's single-vector kernel, twice as fast as its
                 # block kernel on one column (0.13 → 0.075 s for K at 206k tets), the same sums in the same order
@@ -439,11 +459,12 @@ class TwoLevelSolver:
             X += step
         return X
 
-    def precondition(self, R: np.ndarray) -> np.ndarray:
+    def precondition(self, R: np.ndarray, keep_workspace: bool = True) -> np.ndarray:
         """One symmetric V-cycle applied to ``R`` (n,) or (n, k), zero at the constrained DOFs.
 
         Smoothing, restriction and prolongation in single precision, the coarse solve (CHOLMOD) in double;
-        the result is double.
+        the result is double. With ``keep_workspace`` false the work arrays are released at the end (LOBPCG's:
+        seven (n × 16) float32 arrays, 420 MB at 206k tets, that would sit idle beside its update's new blocks).
         """
         single = self._work("single", R)
         single[...] = R
@@ -455,7 +476,10 @@ class TwoLevelSolver:
         coarse = self.coarse_solve((self.restriction32 @ residual).astype(float))
         X += self.prolongation32.product(coarse.astype(np.float32), out=self._work("product", R))
         X = self._chebyshev(R32, X)
-        return np.take(X, self.inverse_order, axis=0, out=single, mode="clip").astype(float)
+        result = np.take(X, self.inverse_order, axis=0, out=single, mode="clip").astype(float)
+        if not keep_workspace:
+            self._workspace.clear()
+        return result
 
     def solve(self, B: np.ndarray, rtol: float = STATIC_RTOL, maxiter: int = 500) -> np.ndarray:
         """K⁻¹ B on the unconstrained DOFs by PCG, each column to ``rtol`` relative residual.

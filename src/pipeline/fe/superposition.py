@@ -29,7 +29,7 @@ import numpy as np
 
 from pipeline.fe import dynamics
 from pipeline.fe.model import FEModel
-from pipeline.fe.solver import no_hugepage_advice, one_blas_thread
+from pipeline.fe.solver import no_hugepage_advice, one_blas_thread, reused_heap_blocks
 from pipeline.io import read_npz, write_npz
 
 CARTESIAN = np.eye(3)
@@ -66,6 +66,7 @@ class UnitResponses:
 
 
 @no_hugepage_advice()
+@reused_heap_blocks()
 def unit_responses(model: FEModel, n_modes: int) -> UnitResponses:
     """Solve ``model`` once: three static unit loads and the lowest ``n_modes`` modes.
 
