@@ -399,3 +399,56 @@ def test_vtu_frames_read_back_as_meshio_writes_them(tmp_path):
         for key, values in reference.cell_data.items():
             assert mesh.cell_data[key][0].dtype == values[0].dtype
             np.testing.assert_array_equal(mesh.cell_data[key][0], values[0])
+
+
+def _vertex_response_in_input_numbering(points, tets, E, rho, axes, load_faces):
+    from pipeline.fe.model import build_model
+
+    model = build_model(
+        points, tets, E, np.full(len(tets), 0.3), rho, axes, element_order=10, fixed_length_mm=6.0,
+        phi_arm_deg=30.0, load_faces=[(load_faces, 1.0)],
+    )  # fmt: skip
+    vertices = model.nodal(dynamics.static_unit_displacement(model))[: len(points)]
+    response = np.empty_like(vertices)
+    response[model.input_vertex] = vertices
+    return model, response
+
+
+def test_model_numbers_vertices_along_the_curve_whatever_the_input_numbering():
+    """build_model renumbers the vertices (elements keep their order); answers map back through input_vertex."""
+    points, tets, axes = geometry.curved_tube(
+        outer_radius_mm=8.0, inner_radius_mm=4.0, length_mm=40.0, bow_mm=2.0, size_mm=4.0
+    )
+    rng = np.random.default_rng(7)
+    E, rho = rng.uniform(600.0, 12000.0, len(tets)), rng.uniform(1000.0, 1900.0, len(tets))
+    mesh = MeshTet(np.ascontiguousarray(points.T), np.ascontiguousarray(tets.T.astype(np.int64)))
+    s_mm = boundary.axial_coordinate_mm(points, axes)
+    boundary_faces = mesh.facets[:, mesh.boundary_facets()].T
+    distal = boundary_faces[np.all(s_mm[boundary_faces] > s_mm.max() - 5.0, axis=1)]
+    model, response = _vertex_response_in_input_numbering(points, tets, E, rho, axes, distal)
+    assert np.array_equal(np.sort(model.input_vertex), np.arange(len(points)))
+    np.testing.assert_array_equal(model.basis.mesh.p.T, points[model.input_vertex])
+    np.testing.assert_array_equal(model.input_vertex, solver.spatial_order(points))
+    np.testing.assert_array_equal(model.model_vertex(model.input_vertex), np.arange(len(points)))
+    renumbered = np.empty_like(model.input_vertex)
+    renumbered[model.input_vertex] = np.arange(len(points))
+    np.testing.assert_array_equal(np.sort(model.basis.mesh.t.T, axis=1), np.sort(renumbered[tets], axis=1))
+    # the same mesh given with its vertices shuffled, the load faces with them: the same answer at each vertex
+    shuffle = np.random.default_rng(11).permutation(len(points))  # vertex k of the shuffled input is shuffle[k]
+    position = np.empty_like(shuffle)
+    position[shuffle] = np.arange(len(points))
+    _, shuffled = _vertex_response_in_input_numbering(points[shuffle], position[tets], E, rho, axes, position[distal])
+    assert relative(shuffled[position], response) < 1e-9
+
+
+def test_two_level_solver_in_the_matrix_numbering_shares_its_index_arrays(tube):
+    constrained = np.zeros(tube.basis.N, dtype=bool)
+    constrained[tube.fixed] = True
+    coarse_free = tube.free[tube.free < 3 * tube.basis.mesh.nvertices]
+    prolongation = sp.csc_matrix(elasticity.vertex_prolongation(tube.basis))[:, coarse_free]
+    own = solver.TwoLevelSolver(tube.K, constrained, prolongation)
+    renumbered = solver.TwoLevelSolver(tube.K, constrained, prolongation, node_order=np.arange(tube.basis.N // 3))
+    assert np.shares_memory(own.smoother_matrix.matrix.indices, tube.K.indices)
+    assert not np.shares_memory(renumbered.smoother_matrix.matrix.indices, tube.K.indices)
+    block = own.mask(np.random.default_rng(12).standard_normal((tube.basis.N, 4)))
+    np.testing.assert_array_equal(own.precondition(block), renumbered.precondition(block))

@@ -45,7 +45,6 @@ from pipeline.fe.solver import (
     no_hugepage_advice,
     one_blas_thread,
     reused_heap_blocks,
-    spatial_order,
 )
 from pipeline.fe.strain_stress import StrainHistory, in_chunks
 from pipeline.logs import Progress
@@ -162,9 +161,9 @@ class _TwoLevelSystem:
         constrained[model.fixed] = True
         coarse_free = model.free[model.free < 3 * mesh.nvertices]  # vertex DOFs are numbered alike on both levels
         prolongation = sp.csc_matrix(elasticity.vertex_prolongation(model.basis))[:, coarse_free]
-        node_order = spatial_order(model.basis.doflocs[:, ::3].T)
-        # coarse level: the Galerkin products Pᵀ K P and Pᵀ M P on the 4-node space (no 4-node assembly)
-        self.solver = TwoLevelSolver(model.K, constrained, prolongation, node_order=node_order)
+        # coarse level: the Galerkin products Pᵀ K P and Pᵀ M P on the 4-node space (no 4-node assembly); the
+        # smoother in the model's numbering, whose vertices build_model numbered along a space-filling curve
+        self.solver = TwoLevelSolver(model.K, constrained, prolongation)
         coarse_K = self.solver.coarse_matrix
         self.coarse_M = self.solver.galerkin(model.M)
         self.M = RowSplit(model.M)

@@ -19,7 +19,7 @@ from skfem import Basis, MeshTet
 
 from pipeline.fe import boundary, elasticity
 from pipeline.fe.errors import FEInputError
-from pipeline.fe.solver import no_hugepage_advice, reused_heap_blocks
+from pipeline.fe.solver import no_hugepage_advice, reused_heap_blocks, spatial_order
 from pipeline.units import DENSITY_T_MM3_PER_KG_M3
 
 
@@ -62,6 +62,9 @@ class FEModel:
         The loaded facets and the share of the resultant each set carries.
     modelled_length_mm : float
         Axial extent of the mesh (``length_mm`` for a whole bone, less for a segment).
+    input_vertex : ndarray of int, shape (n_vertices,)
+        The input mesh's vertex of each of ``basis.mesh``'s: the model numbers the vertices along a
+        space-filling curve (:func:`pipeline.fe.solver.spatial_order`), the elements in the input's order.
     """
 
     basis: Basis
@@ -85,6 +88,7 @@ class FEModel:
     load_range_mm: tuple[float, float] = (float("nan"), float("nan"))
     load_patches: tuple = field(default=(), repr=False)
     modelled_length_mm: float = float("nan")
+    input_vertex: np.ndarray | None = field(default=None, repr=False)
 
     @property
     def node_coords_mm(self) -> np.ndarray:
@@ -95,6 +99,15 @@ class FEModel:
     def cells(self) -> np.ndarray:
         """Element connectivity (n_elements, 4 or 10) in CalculiX C3D4/C3D10 node order."""
         return self.basis.element_dofs[::3].T // 3
+
+    def model_vertex(self, input_vertices: np.ndarray) -> np.ndarray:
+        """The model's numbers of vertices given by the input mesh's (e.g. triangles of its faces), same shape."""
+        input_vertices = np.asarray(input_vertices)
+        if self.input_vertex is None:
+            return input_vertices
+        number = np.empty_like(self.input_vertex)
+        number[self.input_vertex] = np.arange(self.input_vertex.size)
+        return number[input_vertices]
 
     def nodal(self, u: np.ndarray) -> np.ndarray:
         """Reshape a DOF vector to (n_nodes, 3)."""
@@ -208,9 +221,15 @@ def build_model(
         On non-positive E or density, an empty fixed region or no loaded face.
     """
     check_materials(E_MPa, nu, density_kg_m3, source)
+    # the vertices renumbered along a space-filling curve (the elements keep their order): a row of K then
+    # gathers its columns from cache, and the solver's single-precision copy of K can share K's index arrays
+    # (206k 10-node tets: a product of K with 16 vectors 668 → 203 ms, with one 114 → 57 ms)
+    input_vertex = spatial_order(points_mm)
+    renumbered = np.empty_like(input_vertex)
+    renumbered[input_vertex] = np.arange(input_vertex.size)
     mesh = MeshTet(
-        np.ascontiguousarray(np.asarray(points_mm, dtype=float).T),
-        np.ascontiguousarray(np.asarray(tets, dtype=np.int64).T),
+        np.ascontiguousarray(np.asarray(points_mm, dtype=float)[input_vertex].T),
+        np.ascontiguousarray(renumbered[np.asarray(tets, dtype=np.int64)].T),
     )
     basis = elasticity.vector_basis(mesh, element_order)
     elasticity.node_pair_pattern(basis)  # once, for the stiffness and the mass on their two threads
@@ -225,7 +244,10 @@ def build_model(
             patches = [(boundary.load_facets(mesh, axes, load_length_mm), 1.0)]
             load_range_mm = (length_mm - load_length_mm, length_mm)
         else:
-            patches = [(boundary.facets_of_faces(mesh, faces), float(share)) for faces, share in load_faces]
+            patches = [
+                (boundary.facets_of_faces(mesh, renumbered[np.asarray(faces)]), float(share))
+                for faces, share in load_faces
+            ]
             if load_range_mm is None:
                 s_loaded = boundary.axial_coordinate_mm(
                     np.asarray(points_mm)[np.concatenate([np.asarray(f).ravel() for f, _ in load_faces])], axes
@@ -255,6 +277,7 @@ def build_model(
             load_range_mm=(float(load_range_mm[0]), float(load_range_mm[1])),
             load_patches=tuple(patches),
             modelled_length_mm=float(np.ptp(boundary.axial_coordinate_mm(mesh.p.T, axes))),
+            input_vertex=input_vertex,
             K=stiffness.result(),  # last: the arguments before it are computed meanwhile
         )
 

@@ -73,7 +73,7 @@ def band_sensitivity(arrays: dict, axes: dict, settings: dict, peaks_N: dict[flo
             except FEInputError as err:
                 log.warning("band shift %+g mm, length %g mm skipped: %s", offset, length, err)
                 continue
-            facets = boundary.facets_of_faces(model.basis.mesh, faces)
+            facets = boundary.facets_of_faces(model.basis.mesh, model.model_vertex(faces))
             banded = replace(model, load_patches=((facets, 1.0),), load_range_mm=band, load_facets=facets)
             for phi, peak_N in peaks_N.items():
                 variant = banded.redirected(boundary.load_direction(axes, phi, settings["load_plane"]))

@@ -280,14 +280,15 @@ class TwoLevelSolver:
     is formed. CHOLMOD's factor of a 943k-DOF 10-node stiffness held 916 M
     non-zeros (7.3 GB; docs/decisions.md, "FE at 200k elements").
 
-    The V-cycle runs in single precision on a copy of K whose nodes are
-    renumbered along a space-filling curve (``node_order``): its products move
-    8 instead of 12 bytes per non-zero, and with neighbouring nodes numbered
-    together a product with a block of 16 vectors gathers its rows from cache
-    (2× faster than in scikit-fem's numbering, where the edge nodes follow all
-    vertices). PCG and LOBPCG residuals are products with K itself in double
-    precision, so their answers are as accurate as before. Memory: K's float32
-    copy (8 bytes per non-zero), a few vectors and the coarse factor.
+    The V-cycle runs in single precision on a copy of K: its products move 8
+    instead of 12 bytes per non-zero. With neighbouring nodes numbered together
+    a product with a block of 16 vectors gathers its rows from cache (in a mesh
+    generator's vertex numbering 2–3× slower): :func:`pipeline.fe.model.build_model`
+    numbers the vertices along a space-filling curve, and ``node_order`` renumbers
+    the smoother's copy for matrices that are not. PCG and LOBPCG residuals are
+    products with K itself in double precision, so their answers are as accurate
+    as before. Memory: K's float32 values (4 bytes per non-zero, 8 with its own
+    index array when renumbered), a few vectors and the coarse factor.
 
     Parameters
     ----------
@@ -302,7 +303,9 @@ class TwoLevelSolver:
         constrained DOFs (for the 4-node space of a 10-node mesh, the 4-node stiffness except near the
         constrained DOFs).
     node_order : ndarray of int, shape (n / 3,), optional
-        The nodes in the order the smoother numbers them (e.g. :func:`spatial_order` of their positions).
+        The nodes in the order the smoother numbers them (e.g. :func:`spatial_order` of their positions);
+        default K's own numbering, whose float32 copy then shares K's index arrays (for models of
+        :func:`pipeline.fe.model.build_model`, whose vertices are numbered along the curve already).
     """
 
     def __init__(
@@ -317,7 +320,6 @@ class TwoLevelSolver:
         K = self.matrix.matrix
         n = K.shape[0]
         self.constrained = np.asarray(constrained, dtype=bool)
-        node_order = np.arange(n // 3) if node_order is None else np.asarray(node_order)
         prolongation = sp.csr_matrix(prolongation, copy=True)
         prolongation.data[np.repeat(self.constrained, np.diff(prolongation.indptr))] = 0.0
         prolongation.eliminate_zeros()
@@ -327,16 +329,24 @@ class TwoLevelSolver:
         # (2.4 s and 3–4 s at 206k tets) run beside the rest of the set-up
         with ThreadPoolExecutor(1) as pool:
             coarse_factor = pool.submit(self._coarse_level, K, coarse_matrix)
-            #: DOF of each row of the smoother's numbering
-            self.order = (3 * node_order[:, None] + np.arange(3)).ravel()
-            self.inverse_order = np.empty_like(self.order)
-            self.inverse_order[self.order] = np.arange(n)
-            self.smoother_matrix = RowSplit(_permuted_float32(K, self.order))
-            self.smoother_constrained = self.constrained[self.order]
-            self.prolongation32 = RowSplit(prolongation[self.order].astype(np.float32))
+            if node_order is None:  # K's own numbering: the float32 copy shares K's index arrays
+                self.order = self.inverse_order = None
+                self.smoother_matrix = RowSplit(_with_data(K, K.data.astype(np.float32)))
+                self.smoother_constrained = self.constrained
+                self.prolongation32 = RowSplit(prolongation.astype(np.float32))
+                self.block_inverse = nodal_block_inverse(K, self.constrained)
+            else:
+                node_order = np.asarray(node_order)
+                #: DOF of each row of the smoother's numbering
+                self.order = (3 * node_order[:, None] + np.arange(3)).ravel()
+                self.inverse_order = np.empty_like(self.order)
+                self.inverse_order[self.order] = np.arange(n)
+                self.smoother_matrix = RowSplit(_permuted_float32(K, self.order))
+                self.smoother_constrained = self.constrained[self.order]
+                self.prolongation32 = RowSplit(prolongation[self.order].astype(np.float32))
+                #: 3 × 3 nodal diagonal blocks' inverses in the smoother's numbering
+                self.block_inverse = nodal_block_inverse(K, self.constrained)[node_order]
             self.restriction32 = self.prolongation32.matrix.T.tocsr()
-            #: 3 × 3 nodal diagonal blocks' inverses in the smoother's numbering
-            self.block_inverse = nodal_block_inverse(K, self.constrained)[node_order]
             # as a block-diagonal sparse matrix: one C product instead of a batched einsum (3× faster on 16 columns)
             n_nodes = self.block_inverse.shape[0]
             self.jacobi_matrix = RowSplit(
@@ -469,14 +479,18 @@ class TwoLevelSolver:
         single = self._work("single", R)
         single[...] = R
         # mode "clip" (the indices are in range): with the default "raise" np.take writes through a temporary copy
-        R32 = np.take(single, self.order, axis=0, out=self._work("rhs", R), mode="clip")
+        R32 = (
+            single if self.order is None else np.take(single, self.order, axis=0, out=self._work("rhs", R), mode="clip")
+        )
         X = self._chebyshev(R32, None)
         residual = self._smoother_product(X, out=self._work("residual", R))
         np.subtract(R32, residual, out=residual)
         coarse = self.coarse_solve((self.restriction32 @ residual).astype(float))
         X += self.prolongation32.product(coarse.astype(np.float32), out=self._work("product", R))
         X = self._chebyshev(R32, X)
-        result = np.take(X, self.inverse_order, axis=0, out=single, mode="clip").astype(float)
+        if self.order is not None:
+            X = np.take(X, self.inverse_order, axis=0, out=single, mode="clip")
+        result = X.astype(float)
         if not keep_workspace:
             self._workspace.clear()
         return result
