@@ -612,9 +612,14 @@ def lobpcg_lowest(
     Each step is one Rayleigh–Ritz on [X, W, P] (W = T R of the active pairs,
     P the previous correction of the same pairs) done on the small Gram
     matrices of the raw blocks: their M-orthonormalisation is a small
-    eigen-decomposition, not new (n × m) blocks, so a step costs the products
-    with T, K and M, ten (n × m)ᵀ(n × m) Gram blocks and the combinations of
-    the new X, KX, MX, P, KP and MP.
+    eigen-decomposition, not new (n × m) blocks. The K products of X, W and P
+    are carried along (K is the costly product); the M products are formed
+    afresh where needed (M X for the residual, M W and M P for the Gram
+    matrices) and dropped: three products with the cheap mass instead of three
+    more (n × m) blocks held through the step (at 206k tets a block is 120 MB of
+    memory, and a product with M 0.1 s). A step costs the products with T, K
+    and M, ten (n × m)ᵀ(n × m) Gram blocks and the combinations of the new X,
+    KX, P and KP.
 
     Returns
     -------
@@ -629,40 +634,42 @@ def lobpcg_lowest(
     """
     KX, MX = matrix @ X, mass @ X
     values, C = _rayleigh_ritz(_symmetric(X.T @ KX), _symmetric(X.T @ MX))
+    del MX
     m = min(X.shape[1], values.size)
     C = C[:, :m]
-    X, KX, MX, values = X @ C, KX @ C, MX @ C, values[:m]
-    P = KP = MP = None
+    X, KX, values = X @ C, KX @ C, values[:m]
+    P = KP = None
     error_estimate = np.full(m, np.inf)
     for iteration in range(maxiter):
         active = np.flatnonzero(error_estimate >= 0.1 * eigenvalue_rtol)
+        MX = mass @ X
         if active.size == m:
             R = MX * -values
             R += KX
         else:
             R = KX[:, active] - MX[:, active] * values[active]
+        del MX
         W = precondition(R)
         error_estimate[active] = np.abs(np.einsum("ij,ij->j", R, W)) / np.abs(values[active])
         del R
         if np.all(error_estimate[:n_wanted] < 0.5 * eigenvalue_rtol):
             LOBPCG_ITERATIONS.append(iteration)
             return values[:n_wanted], X[:, :n_wanted]
-        KW, MW = matrix @ W, mass @ W
-        blocks = [(W, KW, MW)] + ([] if P is None else [(P, KP, MP)])
-        new_values, C = _lobpcg_step(values, X, KX, MX, blocks)
+        blocks = [(W, matrix @ W)] + ([] if P is None else [(P, KP)])
+        new_values, C = _lobpcg_step(values, X, KX, blocks, mass)
         if C is None:  # [X, W, P] numerically dependent: the step without P
             blocks = blocks[:1]
-            new_values, C = _lobpcg_step(values, X, KX, MX, blocks)
+            new_values, C = _lobpcg_step(values, X, KX, blocks, mass)
         C = C[:, :m]
         values = new_values[:m]
         # the next correction P = [W, P] C_rest of the pairs still active, then X = X C_x + [W, P] C_rest;
         # the old blocks are released as the new ones are formed (at most two new (n × m) blocks at a time)
         rest = C[m:]
-        old = [X, KX, MX]
-        parts = [[block[part] for block in blocks] for part in range(3)]
-        del X, KX, MX, P, KP, MP, W, KW, MW, blocks
+        old = [X, KX]
+        parts = [[block[part] for block in blocks] for part in range(2)]
+        del X, KX, P, KP, W, blocks
         new = []
-        for part in range(3):  # the vectors, their K and their M products
+        for part in range(2):  # the vectors and their K products
             combined = _combine(parts[part], rest)
             parts[part] = None
             updated = old[part] @ C[:m]
@@ -670,7 +677,7 @@ def lobpcg_lowest(
             updated += combined
             new.append((combined if active.size == m else combined[:, active], updated))
             del combined, updated
-        (P, X), (KP, KX), (MP, MX) = new
+        (P, X), (KP, KX) = new
         del new
     raise RuntimeError(f"LOBPCG did not converge in {maxiter} iterations")
 
@@ -698,8 +705,11 @@ def _rayleigh_ritz(gram_K: np.ndarray, gram_M: np.ndarray) -> tuple[np.ndarray, 
     return values, B @ Y
 
 
-def _lobpcg_step(values, X, KX, MX, blocks):
-    """Rayleigh–Ritz on [X, *blocks] with X M-orthonormal Ritz vectors (XᵀKX = diag(values))."""
+def _lobpcg_step(values, X, KX, blocks, mass):
+    """Rayleigh–Ritz on [X, *blocks] (each block (V, K V)) with X M-orthonormal Ritz vectors (XᵀKX = diag(values)).
+
+    Each block's M product is formed for its Gram entries and dropped.
+    """
     m = X.shape[1]
     widths = [m] + [b[0].shape[1] for b in blocks]
     starts = np.concatenate([[0], np.cumsum(widths)])
@@ -708,13 +718,15 @@ def _lobpcg_step(values, X, KX, MX, blocks):
     gram_K[:m, :m], gram_M[:m, :m] = np.diag(values), np.eye(m)
     vectors = [X] + [b[0] for b in blocks]
     K_products = [KX] + [b[1] for b in blocks]
-    M_products = [MX] + [b[2] for b in blocks]
-    for i in range(len(vectors)):
-        for j in range(max(i, 1), len(vectors)):
-            rows, cols = slice(starts[i], starts[i + 1]), slice(starts[j], starts[j + 1])
+    for j in range(1, len(vectors)):
+        M_product = mass @ vectors[j]
+        cols = slice(starts[j], starts[j + 1])
+        for i in range(j + 1):
+            rows = slice(starts[i], starts[i + 1])
             gram_K[rows, cols] = vectors[i].T @ K_products[j]
-            gram_M[rows, cols] = vectors[i].T @ M_products[j]
+            gram_M[rows, cols] = vectors[i].T @ M_product
             gram_K[cols, rows], gram_M[cols, rows] = gram_K[rows, cols].T, gram_M[rows, cols].T
+        del M_product
     new_values, C = _rayleigh_ritz(gram_K, gram_M)
     if C.shape[1] < m:
         return new_values, None
