@@ -115,8 +115,8 @@ def one_size(n_tets: int, element_order: int, method: str, outputs: bool) -> dic
     if method != "auto":
         dynamics.DIRECT_MAX_FREE_DOFS = 0 if method == "iterative" else 10**12
     start, cpu_start = time.perf_counter(), time.process_time()
-    # one heap for the whole case, as the workflow's FE job has it (case.run_protocol)
-    with solver.reused_heap_blocks():
+    # the whole case under the FE memory policy, as the workflow's job (case.run_protocol) has it
+    with solver.large_array_memory():
         model = fe_model.build_model(
             **arrays,
             element_order=element_order,

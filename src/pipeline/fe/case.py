@@ -18,7 +18,7 @@ import pandas as pd
 
 from pipeline.fe import boundary, dynamics, export, loads, protocols, statistics, superposition
 from pipeline.fe import model as fe_model
-from pipeline.fe.solver import no_hugepage_advice, one_blas_thread, reused_heap_blocks
+from pipeline.fe.solver import large_array_memory, one_blas_thread
 from pipeline.fe.strain_stress import StrainHistory, equivalent_strain, principal_strains
 from pipeline.io import write_csv, write_json
 
@@ -184,7 +184,7 @@ def critical_volume_site_mm(values: np.ndarray, model: fe_model.FEModel, thresho
     return float(distance[order][int(np.searchsorted(cumulative, 0.5 * cumulative[-1]))])
 
 
-@no_hugepage_advice()
+@large_array_memory()
 def evaluate(
     model: fe_model.FEModel,
     u_unit_mm: np.ndarray,
@@ -298,7 +298,7 @@ def _vertex_fields(model: fe_model.FEModel, u_mm: np.ndarray) -> dict:
 CASE_OUTPUTS = ("summary", "history", "static", "peaks", "series", "frames", "inp")
 
 
-@reused_heap_blocks()
+@large_array_memory()
 def run_protocol(
     mesh_vtu: str,
     bone_axes_json: str,
@@ -418,8 +418,7 @@ def _run_case(model, unit, site, axes, settings, load_protocol, case, grf_csv, f
     return summary
 
 
-@no_hugepage_advice()
-@reused_heap_blocks()
+@large_array_memory()
 def evaluate_and_write(
     model: fe_model.FEModel,
     u_unit_mm: np.ndarray,
@@ -453,7 +452,7 @@ def evaluate_and_write(
     return summary, history
 
 
-@no_hugepage_advice()
+@large_array_memory()
 def write_case_files(
     model: fe_model.FEModel,
     u_unit_mm: np.ndarray,

@@ -41,10 +41,9 @@ from pipeline.fe.solver import (
     RowSplit,
     TwoLevelSolver,
     factorize,
+    large_array_memory,
     lobpcg_lowest,
-    no_hugepage_advice,
     one_blas_thread,
-    reused_heap_blocks,
 )
 from pipeline.fe.strain_stress import StrainHistory, in_chunks
 from pipeline.logs import Progress
@@ -172,7 +171,7 @@ class _TwoLevelSystem:
     def solve(self, B: np.ndarray) -> np.ndarray:
         return self.solver.solve(B)
 
-    @reused_heap_blocks()
+    @large_array_memory()
     def modes(self, n_modes: int) -> tuple[np.ndarray, np.ndarray]:
         """LOBPCG on the 10-node K, M from the 4-node modes (≈ 6 % stiffer) interpolated onto all nodes."""
         solver = self.solver
@@ -373,7 +372,7 @@ def modal_coefficients(
     return np.vstack([force_N[None, :], q - np.outer(g / omega2, force_N)])
 
 
-@no_hugepage_advice()
+@large_array_memory()
 def _modal_cases(models, t_s, force_N, alpha_per_s, beta_s, n_modes, method="auto"):
     """Modal transients of models sharing K and M (one system, one set of modes), one response per load vector."""
     PHASE_TIMES.clear()

@@ -19,7 +19,7 @@ from skfem import Basis, MeshTet
 
 from pipeline.fe import boundary, elasticity
 from pipeline.fe.errors import FEInputError
-from pipeline.fe.solver import no_hugepage_advice, reused_heap_blocks, spatial_order
+from pipeline.fe.solver import large_array_memory, spatial_order
 from pipeline.units import DENSITY_T_MM3_PER_KG_M3
 
 
@@ -160,8 +160,7 @@ def check_materials(E_MPa: np.ndarray, nu: np.ndarray, density_kg_m3: np.ndarray
         raise FEInputError(f"{source}: cell data nu must lie in (-1, 0.5)")
 
 
-@no_hugepage_advice()
-@reused_heap_blocks()
+@large_array_memory()
 def build_model(
     points_mm: np.ndarray,
     tets: np.ndarray,

@@ -87,7 +87,7 @@ def no_hugepage_advice() -> Iterator[None]:
     206k 10-node tets the model assembly took 29–31 s with the advice and 14–15 s without (system time
     16–18 s against 3 s, two pairs of runs), the solver's float32 renumbered copy of K 5.9–9.7 s against
     0.8–0.9 s; the sparse products with blocks of vectors were no slower without it (docs/decisions.md,
-    "FE at 200k elements"). Used by the FE stage's model assembly, solves, evaluation and files.
+    "FE at 200k elements"). Part of :func:`large_array_memory`.
     """
     previous = _set_madvise_hugepage(False)
     try:
@@ -153,6 +153,18 @@ def reused_heap_blocks() -> Iterator[None]:
                 libc.mallopt(_M_MMAP_MAX, _DEFAULT_MMAP_MAX)
                 libc.mallopt(_M_TRIM_THRESHOLD, _DEFAULT_TRIM_THRESHOLD)
                 libc.malloc_trim(0)
+
+
+@contextlib.contextmanager
+def large_array_memory() -> Iterator[None]:
+    """The FE stage's memory policy for its large arrays: :func:`no_hugepage_advice` and
+    :func:`reused_heap_blocks` together (both nest, so a decorated phase inside a decorated job keeps the job's).
+
+    Every FE entry point that builds, solves or evaluates a model runs under it, the workflow's job
+    (:func:`pipeline.fe.case.run_protocol`) around all of them.
+    """
+    with no_hugepage_advice(), reused_heap_blocks():
+        yield
 
 
 #: worker threads for sparse products with a block of vectors (scipy's sparse kernels release the GIL)

@@ -29,7 +29,7 @@ import numpy as np
 
 from pipeline.fe import dynamics
 from pipeline.fe.model import FEModel
-from pipeline.fe.solver import no_hugepage_advice, one_blas_thread, reused_heap_blocks
+from pipeline.fe.solver import large_array_memory, one_blas_thread
 from pipeline.io import read_npz, write_npz
 
 CARTESIAN = np.eye(3)
@@ -65,8 +65,7 @@ class UnitResponses:
         return np.column_stack([self.static_mm, self.modes])
 
 
-@no_hugepage_advice()
-@reused_heap_blocks()
+@large_array_memory()
 def unit_responses(model: FEModel, n_modes: int) -> UnitResponses:
     """Solve ``model`` once: three static unit loads and the lowest ``n_modes`` modes.
 
