@@ -869,7 +869,7 @@ def neighbour_at_ends(
     centroid, axis = principal_axis(labels == target, affine)
     # the bone beside it, as a forearm pairs them (:func:`_forearm_pairs`): with both forearms in view the
     # longest other bone may be the other arm's ulna
-    neighbour = min(candidates, key=lambda x: float(np.linalg.norm(principal_axis(labels == x, affine)[0] - centroid)))
+    neighbour = _nearest(target, candidates, {**_centroids(labels, affine, candidates), target: centroid})
     own = mask_points_mm(labels == target, affine)
     other = mask_points_mm(labels == neighbour, affine)
     s_own, s_other = (own - centroid) @ axis, (other - centroid) @ axis
@@ -929,19 +929,23 @@ def _forearm_pairs(
     Pairs are ordered by their bones' length; without any mutual pair, the two longest bones.
     """
     labels_of = [label for _, label in long_bones]
-    centroids = {label: principal_axis(labels == label, affine)[0] for label in labels_of}
-
-    def nearest(label):
-        return min(
-            (x for x in labels_of if x != label), key=lambda x: float(np.linalg.norm(centroids[x] - centroids[label]))
-        )
-
+    centroids = _centroids(labels, affine, labels_of)
     pairs = []
     for label in labels_of:
-        partner = nearest(label)
-        if nearest(partner) == label and (partner, label) not in pairs:
+        partner = _nearest(label, labels_of, centroids)
+        if _nearest(partner, labels_of, centroids) == label and (partner, label) not in pairs:
             pairs.append((label, partner))
     return pairs or [(labels_of[0], labels_of[1])]
+
+
+def _centroids(labels: np.ndarray, affine: np.ndarray, ids: list[int]) -> dict[int, np.ndarray]:
+    """Centroid (mm) of each labelled bone in ``ids``."""
+    return {label: principal_axis(labels == label, affine)[0] for label in ids}
+
+
+def _nearest(label: int, others: list[int], centroids: dict[int, np.ndarray]) -> int:
+    """The bone of ``others`` (``label`` itself aside) whose centroid is nearest ``label``'s."""
+    return min((x for x in others if x != label), key=lambda x: float(np.linalg.norm(centroids[x] - centroids[label])))
 
 
 def _radius_of_pair(a: int, b: int, labels: np.ndarray, affine: np.ndarray, distal_end: str) -> tuple[int | None, dict]:
