@@ -12,7 +12,8 @@ from pipeline.ct.phantom import forearm_phantom
 from pipeline.ct.volume_io import (
     VolumeFormatError,
     import_volume,
-    read_label_map,
+    label_mask,
+    read_label_volume,
     read_user_volume,
     read_volume,
     write_volume,
@@ -102,7 +103,13 @@ def test_label_map_errors_say_what_differs(tmp_path, small):
     ]
     for path, label, message in cases:
         with pytest.raises(VolumeFormatError, match=message):
-            read_label_map(path, label, shape, affine, key="datasets.ct1.mask")
+            # as run_segmentation reads a user map: the whole volume on the CT grid, then the label
+            label_mask(
+                read_label_volume(path, shape, affine, key="datasets.ct1.mask"),
+                label,
+                path.name,
+                key="datasets.ct1.mask",
+            )
     write_volume(tmp_path / "ct.nrrd", small.hu, affine)
     with pytest.raises(VolumeFormatError):
         run_segmentation(

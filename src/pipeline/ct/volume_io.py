@@ -299,17 +299,6 @@ def read_label_volume(path: str | os.PathLike, shape, affine: np.ndarray, key: s
     return np.rint(array).astype(np.int64)
 
 
-def read_label_map(path: str | os.PathLike, label: int, shape, affine: np.ndarray, key: str = "mask") -> np.ndarray:
-    """One label of a user's label map as a boolean mask on the CT grid (see :func:`read_label_volume`).
-
-    Raises
-    ------
-    VolumeFormatError
-        The grid differs (the message says how), or ``label`` is absent (the message lists those present).
-    """
-    return label_mask(read_label_volume(path, shape, affine, key), label, Path(path).name, key)
-
-
 def label_mask(values: np.ndarray, label: int, name: str, key: str = "mask") -> np.ndarray:
     """``values == label``, refused naming ``<key>.label`` and the labels present when ``label`` is absent."""
     mask = values == int(label)
