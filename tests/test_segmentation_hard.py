@@ -97,6 +97,19 @@ def test_length_within_2_mm(name):
     assert abs(length_error_mm(segmented(name).mask, variant(name))) <= 2.0
 
 
+@pytest.mark.parametrize("name", ENDS_ON_SLICE_CENTRES)
+def test_tie_masks_are_within_2_mm_of_the_design_length_where_the_voxel_truth_falls_short(name):
+    """At a tie the voxel truth leaves the half-bone slice out at both ends: it is 1.4 mm short of the length the
+    phantom was built with, while the mask's occupied extent (centres' extent + one slice) is within 2 mm of it."""
+    p, mask = variant(name), segmented(name).mask
+    _, axis = principal_axis(p.labels == 1, p.affine)
+    slice_mm = float(np.linalg.norm(p.affine[:3, 2]))
+    assert abs(axis @ p.affine[:3, 2] / slice_mm) > 0.999  # the bone runs along the slices: one slice per voxel
+    truth_mm, mask_mm = (mask_length_mm(m, p.affine, axis) + slice_mm for m in (p.labels == 1, mask))
+    assert truth_mm - p.options.length_mm == pytest.approx(-1.4, abs=0.1)
+    assert abs(mask_mm - p.options.length_mm) <= 2.0
+
+
 @pytest.mark.parametrize("name", ["thin_ends", "narrow_joints"])
 def test_length_within_2_mm_when_the_ends_are_off_the_slice_centres(name):
     """1.25 mm slices put both ends of the 240 mm radius at 0.8 of a slice: no tie, and the targets hold."""
