@@ -163,3 +163,5 @@ def test_deterministic_options_and_errors(realistic):
         forearm_phantom(0, lenght_mm=10)
     with pytest.raises(ValueError, match="distal_end"):
         forearm_phantom(0, distal_end="top")
+    with pytest.raises(ValueError, match="hand and elbow are for the forearm, not anatomy 'lower_leg'"):
+        forearm_phantom(0, variant="lower_leg", hand=True)

@@ -26,6 +26,7 @@ from pipeline.mesh.segmentation import (
     SegmentationError,
     _select_label,
     dice,
+    long_bones_of,
     mask_length_mm,
     neighbour_at_ends,
     principal_axis,
@@ -229,6 +230,25 @@ def test_an_elbow_in_view_is_no_wrist_and_stays_off_the_radius():
     assert dice(mask, truth) >= 0.95 and abs(mask.sum() / truth.sum() - 1) <= 0.03
     assert abs(length_error_mm(mask, fine)) <= 2.0
     assert not any(end["cut_plane"] for end in end_checks(mask, fine.hu, fine.affine, fine_seg.labels)["ends"])
+
+
+def test_auto_finds_the_radius_with_the_hand_in_view():
+    """A wrist CT reaching into the hand: metacarpals lie side by side as the forearm's bones do.
+
+    Before, each pair of neighbouring metacarpals counted as one more forearm and ``auto`` stopped with "found 2
+    forearms"; a pair whose shorter bone is under half the longest long bone's length is no forearm, and the
+    metacarpals count with the carpals beyond the wrist. At 1.25 mm slices (no tie) every target holds.
+    """
+    p = forearm_phantom(0, variant="hand", slice_mm=1.25)
+    seg = segment_bone(p.hu, p.affine)
+    lengths = [length for length, _ in long_bones_of(seg.labels, p.affine)]
+    assert sum(length < 0.25 * lengths[0] for length in lengths) >= 2  # metacarpals found as long bones
+    assert seg.selection["rule"] == "wider at the wrist"
+    truth = p.labels == 1
+    assert dice(seg.mask, truth) >= 0.95 and abs(seg.mask.sum() / truth.sum() - 1) <= 0.03
+    assert abs(length_error_mm(seg.mask, p)) <= 2.0
+    assert np.sum(seg.mask & (p.labels >= 2)) <= 0.01 * truth.sum()
+    assert not any(end["cut_plane"] for end in end_checks(seg.mask, p.hu, p.affine, seg.labels)["ends"])
 
 
 def test_both_forearms_in_view_list_each_radius_and_a_pasted_one_is_segmented(phantom):

@@ -31,8 +31,8 @@ additionalProperties:
       additionalProperties: false
       properties:
         variant:
-          description: "Preset of hard options (pipeline.ct.phantom.PHANTOM_VARIANTS): default | thin_ends | narrow_joints | blurred_noisy | partial_volume | big_ulna | oblique | elbow | lower_leg. The keys below override it where they differ from their defaults."
-          enum: [default, thin_ends, narrow_joints, blurred_noisy, partial_volume, big_ulna, oblique, elbow, lower_leg]
+          description: "Preset of hard options (pipeline.ct.phantom.PHANTOM_VARIANTS): default | thin_ends | narrow_joints | blurred_noisy | partial_volume | big_ulna | oblique | elbow | hand | lower_leg. The keys below override it where they differ from their defaults."
+          enum: [default, thin_ends, narrow_joints, blurred_noisy, partial_volume, big_ulna, oblique, elbow, hand, lower_leg]
           default: default
         anatomy:
           description: "forearm (radius, ulna, carpals) or lower_leg (tibia, fibula, talus, femoral condyles; the tibia is the target)."
@@ -82,6 +82,10 @@ additionalProperties:
           default: 0.0
         elbow:
           description: "Forearm: the humerus' capitulum over the radial head, through the joint space."
+          type: boolean
+          default: false
+        hand:
+          description: "Forearm: metacarpals II-V beyond the carpals, the field of view 40 mm (at 240 mm) longer distally (cutting them mid-shaft)."
           type: boolean
           default: false
         seed:

@@ -133,6 +133,10 @@ _CARPAL_CORTEX_MM, _CARPAL_CORTEX_HU, _CARPAL_TRABECULAR_HU = 1.0, 1300.0, 280.0
 _PRUJ_S, _DRUJ_S = (1.0, 11.0), (222.0, 234.0)
 _RADIUS_U0_MM, _SKIN_V0_MM = -10.0, -3.0
 _FOV_S = (-24.0, 264.0)
+# The hand in view (option ``hand``): metacarpals II–V beyond the carpals, as a wrist CT shows their bases and
+# shafts; the field of view reaches this much further distally and cuts them mid-shaft, mm at 240 mm.
+_HAND_FOV_MM = 40.0
+_METACARPAL_BASE_MM, _METACARPAL_HALF_LENGTH_MM, _METACARPAL_RADIUS_MM = 16.0, 30.0, 4.0
 _END_ROUND_MM = 2.0
 # Patient-frame position of the field of view: right arm at the side, below the table isocentre.
 _PATIENT_CENTRE_XY_MM = (-180.0, 40.0)
@@ -378,6 +382,8 @@ PHANTOM_VARIANTS: dict[str, dict] = {
     "oblique": dict(_THIN_ENDS, tilt_deg=25.0, fov_mm=180.0),
     # the elbow in the field of view: the capitulum against the radial head across a cartilage-filled joint
     "elbow": dict(_THIN_ENDS, elbow=True, cartilage_hu=100.0),
+    # the hand in the field of view: four metacarpals beyond the carpals, long bones side by side as the forearm's
+    "hand": dict(_THIN_ENDS, hand=True),
     # tibia, fibula, talus and femoral condyles at 1 mm voxels (as the real CT of the issue), ends included
     "lower_leg": dict(
         anatomy="lower_leg",
@@ -443,6 +449,9 @@ class PhantomOptions:
         Angle of the limb to the scanner (z) axis, rotated in the x–z plane about the field-of-view centre.
     elbow : bool
         Forearm: the humerus' capitulum over the radial head, through the joint space (label 3, as the carpals).
+    hand : bool
+        Forearm: metacarpals II–V beyond the carpals (label 3), the field of view 40 mm (at 240 mm) longer
+        distally, which cuts them mid-shaft.
     """
 
     length_mm: float = 240.0
@@ -464,6 +473,7 @@ class PhantomOptions:
     ulna_scale: float = 1.0
     tilt_deg: float = 0.0
     elbow: bool = False
+    hand: bool = False
 
     def __post_init__(self):
         for name in ("length_mm", "pixel_mm", "slice_mm", "fov_mm", "trabecular_hu_scale", "ulna_scale"):
@@ -482,6 +492,8 @@ class PhantomOptions:
             raise ValueError(f"phantom option supersample must be an integer 1..6, got {self.supersample}")
         if not -60.0 <= self.tilt_deg <= 60.0:
             raise ValueError(f"phantom option tilt_deg must be within ±60, got {self.tilt_deg}")
+        if self.anatomy != "forearm" and (self.hand or self.elbow):
+            raise ValueError(f"phantom options hand and elbow are for the forearm, not anatomy {self.anatomy!r}")
 
 
 @dataclass(frozen=True)
@@ -579,13 +591,18 @@ def _small_bones(o: PhantomOptions, anatomy: _Anatomy, target_end_u: float, seco
     scaphoid = (target_end_u - 7.0, 0.0, end + o.joint_gap_mm + 5.0 * scale, 7.0, 6.0, 5.0 * scale)
     lunate = (target_end_u + 5.0, 0.0, end + o.joint_gap_mm + 5.5 * scale, 6.0, 7.0, 5.5 * scale)
     triquetrum = (second_end_u + 1.0, 2.0, end + 8.0 * scale, 5.0, 5.0, 5.0 * scale)
-    carpals = [scaphoid, lunate, triquetrum]
-    if not o.elbow:
-        return carpals
-    # the humerus' capitulum over the radial head's cup, narrower across u so that it clears the ulna
-    target_top_u = anatomy.target_u0_mm  # the bow is 0 at both ends
-    capitulum = (target_top_u, 0.0, -o.joint_gap_mm - 10.0 * scale, 8.0, 10.0, 10.0 * scale)
-    return [*carpals, capitulum]
+    bones = [scaphoid, lunate, triquetrum]
+    if o.hand:
+        # side by side across the wrist, from beyond the radial side to beyond the ulnar head
+        half_length = _METACARPAL_HALF_LENGTH_MM * scale
+        centre_s = end + _METACARPAL_BASE_MM * scale + half_length
+        for u in np.linspace(target_end_u - 3.0, second_end_u + 3.0, 4):
+            bones.append((float(u), 0.0, centre_s, _METACARPAL_RADIUS_MM, _METACARPAL_RADIUS_MM, half_length))
+    if o.elbow:
+        # the humerus' capitulum over the radial head's cup, narrower across u so that it clears the ulna
+        target_top_u = anatomy.target_u0_mm  # the bow is 0 at both ends
+        bones.append((target_top_u, 0.0, -o.joint_gap_mm - 10.0 * scale, 8.0, 10.0, 10.0 * scale))
+    return bones
 
 
 class _Painter:
@@ -754,21 +771,28 @@ def phantom_grid(o: PhantomOptions) -> tuple[np.ndarray, np.ndarray]:
     """
     anatomy = ANATOMIES[o.anatomy]
     n_xy = int(round(o.fov_mm / o.pixel_mm))
-    scale = o.length_mm / anatomy.reference_length_mm
-    n_k = int(math.floor((anatomy.fov_s[1] - anatomy.fov_s[0]) * scale / o.slice_mm)) + 1
+    s_first, s_last = _fov_s(o)
+    n_k = int(math.floor((s_last - s_first) / o.slice_mm)) + 1
     origin = [round(c - 0.5 * (n_xy - 1) * o.pixel_mm, 6) for c in anatomy.patient_centre_xy_mm]
     affine = np.diag([o.pixel_mm, o.pixel_mm, o.slice_mm, 1.0])
     affine[:3, 3] = origin + [anatomy.patient_z_low_mm]
     return np.array([n_xy, n_xy, n_k]), affine
 
 
-def _s_of_slice(o: PhantomOptions, k: np.ndarray, n_k: int) -> np.ndarray:
-    """Axial coordinate ``s`` (mm) at (fractional) slice index ``k``: distal at the first or the last slice."""
+def _fov_s(o: PhantomOptions) -> tuple[float, float]:
+    """Axial extent ``(s_first, s_last)`` of the field of view, mm (proximal to distal)."""
     anatomy = ANATOMIES[o.anatomy]
     scale = o.length_mm / anatomy.reference_length_mm
+    reach = _HAND_FOV_MM if o.hand else 0.0
+    return anatomy.fov_s[0] * scale, (anatomy.fov_s[1] + reach) * scale
+
+
+def _s_of_slice(o: PhantomOptions, k: np.ndarray, n_k: int) -> np.ndarray:
+    """Axial coordinate ``s`` (mm) at (fractional) slice index ``k``: distal at the first or the last slice."""
+    s_first = _fov_s(o)[0]
     if o.distal_end == "first_slice":
-        return anatomy.fov_s[0] * scale + (n_k - 1) * o.slice_mm - k * o.slice_mm
-    return anatomy.fov_s[0] * scale + k * o.slice_mm
+        return s_first + (n_k - 1) * o.slice_mm - k * o.slice_mm
+    return s_first + k * o.slice_mm
 
 
 def _render_on_grid(o: PhantomOptions, shape) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

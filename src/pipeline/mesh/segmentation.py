@@ -920,20 +920,29 @@ def _cut_at_end(mask: np.ndarray, affine: np.ndarray, toward: np.ndarray, end_fr
     return bool(np.any(s_cut >= s.max() - end_fraction * (s.max() - s.min())))
 
 
+#: A forearm's two bones both span most of what is in view of them: a pair whose shorter bone is below this
+#: fraction of the longest long bone's length (metacarpals beside each other on a wrist CT) is not a forearm.
+FOREARM_MIN_LENGTH_FRACTION = 0.5
+
+
 def _forearm_pairs(
     long_bones: list[tuple[float, int]], labels: np.ndarray, affine: np.ndarray
 ) -> list[tuple[int, int]]:
     """Long bones that lie side by side, each the other's nearest (by centroid): one pair per forearm in view.
 
-    A piece of humerus or a second limb's bones pair with neither; both forearms in view give two pairs.
+    A piece of humerus or a second limb's bones pair with neither; both forearms in view give two pairs;
+    metacarpals side by side are a pair too short to be a forearm (:data:`FOREARM_MIN_LENGTH_FRACTION`).
     Pairs are ordered by their bones' length; without any mutual pair, the two longest bones.
     """
     labels_of = [label for _, label in long_bones]
+    length = {label: length_mm for length_mm, label in long_bones}
+    shortest_mm = FOREARM_MIN_LENGTH_FRACTION * long_bones[0][0]
     centroids = _centroids(labels, affine, labels_of)
     pairs = []
     for label in labels_of:
         partner = _nearest(label, labels_of, centroids)
-        if _nearest(partner, labels_of, centroids) == label and (partner, label) not in pairs:
+        mutual = _nearest(partner, labels_of, centroids) == label and (partner, label) not in pairs
+        if mutual and min(length[label], length[partner]) >= shortest_mm:
             pairs.append((label, partner))
     return pairs or [(labels_of[0], labels_of[1])]
 
