@@ -233,11 +233,11 @@ def test_an_elbow_in_view_is_no_wrist_and_stays_off_the_radius():
 
 
 def test_auto_finds_the_radius_with_the_hand_in_view():
-    """A wrist CT reaching into the hand: metacarpals lie side by side as the forearm's bones do.
+    """A forearm CT reaching into the hand: metacarpals lie side by side as the forearm's bones do.
 
     Before, each pair of neighbouring metacarpals counted as one more forearm and ``auto`` stopped with "found 2
-    forearms"; a pair whose shorter bone is under half the longest long bone's length is no forearm, and the
-    metacarpals count with the carpals beyond the wrist. At 1.25 mm slices (no tie) every target holds.
+    forearms"; a pair of less than half the heaviest pair's volume is no forearm, and the metacarpals count with
+    the carpals beyond the wrist. At 1.25 mm slices (no tie) every target holds.
     """
     p = forearm_phantom(0, variant="hand", slice_mm=1.25)
     seg = segment_bone(p.hu, p.affine)
@@ -249,6 +249,19 @@ def test_auto_finds_the_radius_with_the_hand_in_view():
     assert abs(length_error_mm(seg.mask, p)) <= 2.0
     assert np.sum(seg.mask & (p.labels >= 2)) <= 0.01 * truth.sum()
     assert not any(end["cut_plane"] for end in end_checks(seg.mask, p.hu, p.affine, seg.labels)["ends"])
+
+
+@pytest.mark.parametrize("slices", [80, 100])
+def test_auto_finds_the_radius_on_a_wrist_scan_with_the_hand(slices):
+    """The hand and the distal 56 / 86 mm of the radius: metacarpals as long as half the forearm bones in view
+    (47 mm against 58 / 88 mm), so only their weight tells them from a forearm (1 against 19–23 cm³)."""
+    p = forearm_phantom(0, variant="hand")
+    crop = slice(0, slices)  # the hand is at the first slice
+    seg = segment_bone(p.hu[:, :, crop], p.affine)
+    long_bones = long_bones_of(seg.labels, p.affine)
+    assert sum(length >= 0.5 * long_bones[0][0] for length, _ in long_bones) >= 4  # radius, ulna, metacarpals
+    assert seg.selection["rule"] == "wider at the wrist"
+    assert dice(seg.mask, p.labels[:, :, crop] == 1) >= 0.98
 
 
 def test_both_forearms_in_view_list_each_radius_and_a_pasted_one_is_segmented(phantom):

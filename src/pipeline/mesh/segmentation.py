@@ -920,9 +920,10 @@ def _cut_at_end(mask: np.ndarray, affine: np.ndarray, toward: np.ndarray, end_fr
     return bool(np.any(s_cut >= s.max() - end_fraction * (s.max() - s.min())))
 
 
-#: A forearm's two bones both span most of what is in view of them: a pair whose shorter bone is below this
-#: fraction of the longest long bone's length (metacarpals beside each other on a wrist CT) is not a forearm.
-FOREARM_MIN_LENGTH_FRACTION = 0.5
+#: The forearm's two bones outweigh any other pair of long bones side by side: a pair with less than this fraction
+#: of the heaviest pair's volume (neighbouring metacarpals on a wrist CT) is not a forearm. Both forearms in view
+#: weigh alike.
+FOREARM_MIN_VOLUME_FRACTION = 0.5
 
 
 def _forearm_pairs(
@@ -931,20 +932,21 @@ def _forearm_pairs(
     """Long bones that lie side by side, each the other's nearest (by centroid): one pair per forearm in view.
 
     A piece of humerus or a second limb's bones pair with neither; both forearms in view give two pairs;
-    metacarpals side by side are a pair too short to be a forearm (:data:`FOREARM_MIN_LENGTH_FRACTION`).
+    metacarpals side by side are a pair too light to be a forearm (:data:`FOREARM_MIN_VOLUME_FRACTION`).
     Pairs are ordered by their bones' length; without any mutual pair, the two longest bones.
     """
     labels_of = [label for _, label in long_bones]
-    length = {label: length_mm for length_mm, label in long_bones}
-    shortest_mm = FOREARM_MIN_LENGTH_FRACTION * long_bones[0][0]
     centroids = _centroids(labels, affine, labels_of)
+    voxels = np.bincount(labels.ravel(), minlength=max(labels_of) + 1)
     pairs = []
     for label in labels_of:
         partner = _nearest(label, labels_of, centroids)
-        mutual = _nearest(partner, labels_of, centroids) == label and (partner, label) not in pairs
-        if mutual and min(length[label], length[partner]) >= shortest_mm:
+        if _nearest(partner, labels_of, centroids) == label and (partner, label) not in pairs:
             pairs.append((label, partner))
-    return pairs or [(labels_of[0], labels_of[1])]
+    if pairs:
+        heaviest = max(voxels[a] + voxels[b] for a, b in pairs)
+        return [(a, b) for a, b in pairs if voxels[a] + voxels[b] >= FOREARM_MIN_VOLUME_FRACTION * heaviest]
+    return [(labels_of[0], labels_of[1])]
 
 
 def _centroids(labels: np.ndarray, affine: np.ndarray, ids: list[int]) -> dict[int, np.ndarray]:
