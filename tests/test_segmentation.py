@@ -183,3 +183,30 @@ def test_end_is_placed_at_the_plate_with_sub_slice_resolution(slice_mm, neighbou
         assert np.array_equal(placed[near_end], truth[near_end])  # nothing inside the end is lost
         errors.append(int(np.flatnonzero(placed.any(axis=(0, 1)))[-1] - last))
     assert errors == [0, 0, 0, 0] if not (neighbour and slice_mm == 1.5) else max(errors) <= 1
+
+
+def test_metal_beside_the_bone_is_reported_and_warned(tmp_path, phantom, mesh_config, caplog):
+    """A 1-voxel plate at 6000 HU on one side of the distal radius (as a volar plate lies): the report gives its
+    volume, the log warns in one line; the phantom without it reads no metal (its cortex tops out near 1700 HU)."""
+    radius = phantom.labels == 1
+    k = np.arange(phantom.hu.shape[2])
+    centre_j = np.argwhere(radius)[:, 1].mean()
+    side = (np.arange(phantom.hu.shape[1]) > centre_j)[None, :, None]
+    plate = ndi.binary_dilation(radius, ndi.generate_binary_structure(3, 1)) & ~radius & ~(phantom.labels > 1)
+    plate &= side & ((k >= 20) & (k < 47))[None, None, :]  # 40 mm of the distal shaft and metaphysis
+    hu = phantom.hu.copy()
+    hu[plate] = 6000.0
+    plate_mm3 = plate.sum() * float(np.prod(np.diag(phantom.affine)[:3]))
+    write_volume(tmp_path / "plain.nrrd", phantom.hu, phantom.affine)
+    write_volume(tmp_path / "plated.nrrd", hu, phantom.affine)
+    settings = mesh_config["segmentation"]
+    plain = run_segmentation(tmp_path / "plain.nrrd", tmp_path / "m0.nrrd", tmp_path / "r0.json", settings)
+    assert plain["metal"]["volume_mm3"] == 0.0 and not plain["metal"]["found"]
+    with caplog.at_level(logging.WARNING, logger="pipeline.mesh.segmentation"):
+        report = run_segmentation(tmp_path / "plated.nrrd", tmp_path / "m.nrrd", tmp_path / "r.json", settings)
+    metal = json.loads((tmp_path / "r.json").read_text())["metal"]
+    assert metal["found"] and metal["max_hu"] == pytest.approx(6000.0, abs=1.0)
+    assert metal["volume_mm3"] == pytest.approx(plate_mm3, rel=1e-9)  # all of it lies within 10 mm of the mask
+    warnings = [r.getMessage() for r in caplog.records if "metal" in r.getMessage()]
+    assert len(warnings) == 1 and "\n" not in warnings[0] and f"{plate_mm3:.0f} mm³ at ≥ 3000 HU" in warnings[0]
+    assert report["metal"] == metal

@@ -1390,7 +1390,7 @@ def run_segmentation(
         Config key of ``user_mask`` for error messages (``datasets.<name>.mask``).
     """
     from pipeline.ct.volume_io import label_mask, read_label_volume
-    from pipeline.mesh.segmentation_qc import end_checks
+    from pipeline.mesh.segmentation_qc import end_checks, metal_check
 
     hu, affine = read_volume(volume)
     s = {**DEFAULT_SETTINGS, **settings}
@@ -1441,6 +1441,18 @@ def run_segmentation(
                 100 * end["tip_area_ratio"],
                 100 * end["bone_beyond_fraction"],
             )
+    report["metal"] = metal = metal_check(seg.mask, hu, affine)
+    if metal["found"]:
+        log.warning(
+            "%.0f mm³ at ≥ %.0f HU (up to %.0f HU) within %.0f mm of the bone, %.0f mm³ of it inside the mask: metal "
+            "(an implant?); the material mapping takes what the mask holds for bone, and its streaks change the HU "
+            "around it — check the QC figure",
+            metal["volume_mm3"],
+            metal["metal_hu"],
+            metal["max_hu"],
+            metal["reach_mm"],
+            metal["in_mask_mm3"],
+        )
     log.info(
         "segmented %d voxels (%.0f mm³, %.1f mm long), %d bones found",
         report["voxels"],

@@ -1,6 +1,6 @@
 """Checks and pictures of a bone segmentation, to catch a mask that lost part of the bone.
 
-Two checks go into ``segmentation/report.json`` (and a one-line warning in the log):
+Three checks go into ``segmentation/report.json`` (and a one-line warning in the log):
 
 - **cut-plane signature**: at an end, the mask's cross-section is still large
   (≥ ``tip_ratio`` of the median section) and beyond it the CT is still
@@ -10,6 +10,8 @@ Two checks go into ``segmentation/report.json`` (and a one-line warning in the l
   trabecular metaphysis;
 - **volume edge**: the mask touches a face of the CT volume (computed in
   :mod:`pipeline.mesh.segmentation`).
+- **metal**: voxels at metal HU in or within a few mm of the mask (:func:`metal_check`): an implant (a plate,
+  screws) that the material mapping would take for bone, with its streaks around it.
 
 The QC figure shows three orthogonal planes through the bone and six axial
 slices along it with the mask's contour over the CT, the cross-section area
@@ -128,6 +130,59 @@ def end_checks(
             }
         )
     return {"ends": ends, "median_area_mm2": round(median, 1)}
+
+
+#: Least CT number of metal, HU: above any bone (adult cortex ≤ 2000–2200 HU; the real tibia's shell 90th percentile
+#: ≤ 1670 HU), below titanium (≈ 3000 HU and up, saturating at 3071 on a 12-bit scale) and steel.
+METAL_HU = 3000.0
+#: Metal volume below which nothing is reported, mm³ (a hot voxel or two of noise or a calcification is no implant).
+METAL_MIN_MM3 = 5.0
+
+
+def metal_check(
+    mask: np.ndarray, hu: np.ndarray, affine: np.ndarray, *, metal_hu: float = METAL_HU, reach_mm: float = 10.0
+) -> dict:
+    """Metal in or beside the bone: voxels of at least ``metal_hu`` within ``reach_mm`` of the mask.
+
+    A plate on the bone's surface may be segmented with the bone, as a bone of its own, or not at all, and it
+    can take the bone beside it out of the mask (the edge levels follow the local maximum, and the plate's
+    valley to the bone reads as a joint): the reach is wide enough to find it then. The material mapping
+    (eq. 6.1) would give what the mask holds of it a modulus far beyond any bone's, and its streaks change the
+    HU of the bone around it.
+
+    Returns
+    -------
+    dict
+        ``metal_hu``, ``reach_mm``, ``volume_mm3`` (metal within reach), ``in_mask_mm3`` (metal inside the mask),
+        ``max_hu`` (None without metal) and ``found`` (``volume_mm3`` ≥ :data:`METAL_MIN_MM3`).
+
+    Examples
+    --------
+    >>> hu = np.zeros((20, 20, 20), np.float32)
+    >>> mask = np.zeros(hu.shape, bool)
+    >>> mask[5:10, 5:10, 2:18] = True
+    >>> hu[10, 5:10, 4:16] = 6000.0  # a plate on the bone's surface
+    >>> check = metal_check(mask, hu, np.eye(4))
+    >>> check["found"], check["volume_mm3"], check["in_mask_mm3"]
+    (True, 60.0, 0.0)
+    """
+    from pipeline.mesh.segmentation import bounding_box
+
+    spacing = voxel_spacing_mm(affine)
+    margin = int(np.ceil(reach_mm / spacing.min()))
+    box = bounding_box(mask, margin=margin) if mask.any() else (slice(0, 0),) * 3
+    near = ndi.distance_transform_edt(~mask[box], sampling=spacing) <= reach_mm
+    metal = (hu[box] >= metal_hu) & near
+    voxel_mm3 = voxel_volume_mm3(affine)
+    volume = float(np.count_nonzero(metal) * voxel_mm3)
+    return {
+        "metal_hu": float(metal_hu),
+        "reach_mm": float(reach_mm),
+        "volume_mm3": volume,
+        "in_mask_mm3": float(np.count_nonzero(metal & mask[box]) * voxel_mm3),
+        "max_hu": float(hu[box][metal].max()) if metal.any() else None,
+        "found": volume >= METAL_MIN_MM3,
+    }
 
 
 def _cap_box(mask, affine, centroid, axis, s_end, sign, bin_mm, margin):
