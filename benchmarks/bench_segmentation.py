@@ -3,8 +3,8 @@
 Run: ``python benchmarks/bench_segmentation.py [--case lower_leg|forearm]``. The lower-leg phantom
 (1 mm slices, tibia + fibula + talus + femur, 300 slices) or the forearm phantom is generated on its
 own field of view and padded with air to a 512 × 512 in-plane matrix at 0.977 mm (a full scanner
-field of view), then ``run_segmentation`` (segmentation + threshold-stability re-run + end checks +
-writing; the end, metal and edge checks included) is timed in a fresh process, whose peak resident memory is reported.
+field of view), then ``run_segmentation`` (segmentation + threshold-stability re-run + end, edge and
+metal checks + writing) is timed in a fresh process, whose peak resident memory is reported.
 """
 
 from __future__ import annotations
