@@ -5,7 +5,7 @@
 #
 #   scripts/slurm-single-node.sh start    # write /etc/slurm/slurm.conf, start munged, slurmctld, slurmd; wait for the node
 #   scripts/slurm-single-node.sh status   # exit 0 if the controller answers and the node is up
-#   scripts/slurm-single-node.sh stop     # stop the three daemons (by their pid files)
+#   scripts/slurm-single-node.sh stop     # stop the three daemons (by their pid files), remove the slurm.conf it wrote
 #
 # The configuration is the one that works without systemd and without cgroup delegation (containers, gVisor):
 # proctrack/linuxproc, task/none, no cgroup plugin, SlurmUser/SlurmdUser root, one node with the CPUs and memory
@@ -152,6 +152,11 @@ stop() {
             done
         fi
     done
+    # A client configuration whose controller is gone makes every scontrol wait for it, and the Snakemake Slurm
+    # plugin runs one whenever it is imported, local runs included (docs/cluster.md): only ours is removed.
+    if [ -f "$CONF" ] && grep -qF "$MARKER" "$CONF"; then
+        rm -f "$CONF"
+    fi
 }
 
 case "${1:-}" in

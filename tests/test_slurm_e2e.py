@@ -30,6 +30,8 @@ from workflow_utils import REPO, run_snakemake, slurm_env, snakemake_command
 pytestmark = pytest.mark.e2e
 
 SCRIPT = REPO / "scripts" / "slurm-single-node.sh"
+# the first line of the slurm.conf the script writes
+MARKER = "# written by radius-fall-fe scripts/slurm-single-node.sh"
 
 # What the one-node test cluster needs on top of profiles/slurm. It has no slurmdbd, so job states
 # come from squeue (its MinJobAge keeps finished jobs listed); it has no accounts, so none is given
@@ -121,6 +123,11 @@ class SlurmRun:
                 f"snakemake {' '.join(proc.args[1:])} failed:\n{proc.stdout[-4000:]}\n{proc.stderr[-4000:]}"
             )
         return {"slurm": self.work, "log": proc.stdout + proc.stderr, **self.cluster}
+
+    @property
+    def started_cluster(self) -> bool:
+        """Whether this run started the cluster (it was not up before), and so stops it."""
+        return self._stop_cluster
 
     def stop(self) -> None:
         """End a run still going (the session stopped early) and stop the cluster if this started it."""
@@ -224,3 +231,18 @@ def test_results_match_a_local_run(runs):
 def test_nothing_left_to_do_after_the_slurm_run(runs):
     proc = run_snakemake(runs["slurm"], "--dry-run")
     assert "Nothing to be done" in proc.stdout + proc.stderr
+
+
+def test_stopping_the_cluster_it_started_leaves_no_client_configuration(slurm_run_started, runs):
+    """Last in the module: with the daemons gone, a slurm.conf of ours would make every scontrol — and so every
+    Snakemake start, through the plugin's probe at import — wait for a controller that is not there (docs/cluster.md).
+    A cluster that was up before the session (someone else's) is left as it was."""
+    conf = Path("/etc/slurm/slurm.conf")
+    started_here = slurm_run_started.started_cluster
+    slurm_run_started.stop()
+    status = subprocess.run([str(SCRIPT), "status"], capture_output=True, env=slurm_env(), timeout=60)
+    if started_here:
+        assert status.returncode != 0
+        assert not conf.exists() or MARKER not in conf.read_text()
+    else:
+        assert status.returncode == 0
