@@ -14,6 +14,7 @@ from test_fe_inputs import grf_table
 from pipeline.config import validate_config
 from pipeline.fe import geometry
 from pipeline.fe.case import CASE_OUTPUTS, run_protocol
+from pipeline.fe.cases import job_memory_mb
 from pipeline.fe.errors import FEInputError
 from pipeline.fe.table3 import PAPER_TABLE3, markdown, table3, table_row, verdict, write_table3
 
@@ -194,3 +195,12 @@ def test_bad_mesh_fails_before_writing_anything(inputs, tmp_path):
     with pytest.raises(FEInputError, match="bad.vtu: cell data E_MPa"):
         run(inputs, [tmp_path / "out"], [0.0], settings(dt_s=0.002), mesh="bad.vtu")
     assert not (tmp_path / "out").exists()
+
+
+@pytest.mark.parametrize("tets, peak_mb", [(16_423, 996), (51_232, 2_821), (206_187, 4_158)])
+def test_fe_job_memory_request_covers_the_measured_peak_without_asking_far_more(tets, peak_mb):
+    """Peak RSS of one case with its files by benchmarks/bench_fe.py (CHOLMOD at 16k and 51k, two-level at 206k):
+    each job asks for it with a margin, and not much more, since a cluster job asking for more memory than a node
+    has never runs (the earlier rule asked for 17 GB at 206k tets)."""
+    assert 1.4 * peak_mb <= job_memory_mb(tets) <= 1.6 * peak_mb
+    assert job_memory_mb(None) == 8000  # mesh.target_elements null: the count is known only after meshing

@@ -9,6 +9,7 @@ from pipeline.fe.cases import (
     check_fe_scenarios,
     fe_case_scenarios,
     grid_scenarios,
+    job_memory_mb,
     protocol_cases,
 )
 from pipeline.fe.protocols import PAPER_LITERAL, table3_name
@@ -189,12 +190,8 @@ def fe_sensitivity_csv():
 
 
 def fe_case_mem_mb():
-    """Memory request of one FE model and its cases: peak RSS ≈ 0.95 GB at 15k, 4.3 GB at 57k 10-node tets
-    (bench_fe.py)."""
-    elements = config["mesh"]["target_elements"]
-    if elements is None:  # "what the surface gives": no estimate before meshing
-        return 8000
-    return int(1000 + 0.08 * elements)
+    """Memory request of one FE model and its cases, from the measured peaks (pipeline.fe.cases.job_memory_mb)."""
+    return job_memory_mb(config["mesh"]["target_elements"])
 
 
 # ---- Outputs of an earlier config (clean.smk) ----

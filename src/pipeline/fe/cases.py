@@ -140,3 +140,39 @@ def _grid_spelling(name: str) -> str | None:
     """The grid's own name for a scenario written with other number formatting (``v2.0_phi20.0`` → ``v2_phi20``)."""
     match = re.fullmatch(r"v([0-9]*\.?[0-9]+)_phi([0-9]*\.?[0-9]+)", name)
     return grid_scenario_name(float(match[1]), float(match[2])) if match else None
+
+
+#: Peak resident memory of one FE case against its 10-node tets (``benchmarks/bench_fe.py``, a case with its files,
+#: the fifth pass's code): (16,423, 996 MB), (51,232, 2,821 MB) with CHOLMOD, (206,187, 4,158 MB) with the two-level
+#: solver, which takes over above ``dynamics.DIRECT_MAX_FREE_DOFS`` free DOFs (≈ 65k tets at 4.6 DOFs per tet).
+_DIRECT_PEAK_MB = (200.0, 0.051)  # MB + MB per tet through the two CHOLMOD points
+_ITERATIVE_PEAK_MB = (1500.0, 0.0135)  # MB + MB per tet at the 206k point
+_FREE_DOFS_PER_TET = 4.6
+#: Margin of a job's memory request over the measured peak (other meshes, several load cases per job).
+MEMORY_MARGIN = 1.5
+#: Least request, MB: Python with numpy, scipy and scikit-fem and a small model (a 7.4k-tet physiological protocol
+#: job peaked at 0.57 GB in the default run).
+MIN_JOB_MEMORY_MB = 1000
+
+
+def job_memory_mb(n_elements: int | None) -> int:
+    """Memory to request (MB) for an FE job on a mesh of ``n_elements`` 10-node tets (4-node ones need less).
+
+    The measured peak of one case (:data:`_DIRECT_PEAK_MB` up to the direct solver's limit, then
+    :data:`_ITERATIVE_PEAK_MB`) times :data:`MEMORY_MARGIN`, at least :data:`MIN_JOB_MEMORY_MB`; 8000 MB when the
+    count is not known before meshing.
+    A cluster job asking for more than its node has is never scheduled, so the request follows the measurement
+    rather than a bound (the earlier 1000 + 0.08 MB per element asked 17 GB at 206k tets, which peak at 4.2 GB).
+
+    Examples
+    --------
+    >>> job_memory_mb(3000), job_memory_mb(15751), job_memory_mb(200000)
+    (1000, 1505, 6300)
+    """
+    from pipeline.fe.dynamics import DIRECT_MAX_FREE_DOFS
+
+    if n_elements is None:
+        return 8000
+    direct = _FREE_DOFS_PER_TET * n_elements <= DIRECT_MAX_FREE_DOFS
+    base, per_tet = _DIRECT_PEAK_MB if direct else _ITERATIVE_PEAK_MB
+    return max(MIN_JOB_MEMORY_MB, int(round(MEMORY_MARGIN * (base + per_tet * n_elements))))
