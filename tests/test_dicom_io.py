@@ -202,3 +202,55 @@ def test_oblique_series_keeps_its_affine(tmp_path):
     assert np.array_equal(volume, stored_hu(hu))
     assert np.allclose(ingested_affine, affine, atol=1e-5)
     assert metadata["spacing_mm"] == pytest.approx([0.8, 0.6, 2.5], abs=1e-5)  # DS strings: 6 decimals
+
+
+def test_a_real_scanners_slices_ingest_exactly_and_leave_its_identifiers_behind(tmp_path, caplog):
+    """pydicom's CT_small.dcm, a slice from a real GE scanner with its real header (patient, institution, dates,
+    UIDs, private tags), stacked as four slices 5 mm apart in a folder named like a hospital export: the HU are
+    pydicom's rescaled pixels exactly, the affine is the header's, and no identifier — nor the folder's name —
+    reaches the outputs or the log."""
+    from pydicom.data import get_testdata_file
+    from pydicom.uid import generate_uid
+
+    path = get_testdata_file("CT_small.dcm")
+    source = pydicom.dcmread(path)
+    folder = tmp_path / "DOE^JANE_19400101_MRN4711"
+    folder.mkdir()
+    series_uid, instance_uids = generate_uid(), []
+    for k in range(4):
+        ds = pydicom.dcmread(path)
+        ds.SeriesInstanceUID, ds.SOPInstanceUID = series_uid, generate_uid()
+        ds.file_meta.MediaStorageSOPInstanceUID = ds.SOPInstanceUID
+        ds.InstanceNumber = k + 1
+        x, y, z = (float(v) for v in source.ImagePositionPatient)
+        ds.ImagePositionPatient = [x, y, z + 5.0 * k]
+        ds.SliceLocation = z + 5.0 * k
+        ds.save_as(folder / f"IM{3 - k:04d}")  # file names against the slice order
+        instance_uids.append(str(ds.SOPInstanceUID))
+    out = tmp_path / "results"
+    with caplog.at_level(logging.DEBUG):
+        ingest_ct(folder, out / "volume.nrrd", out / "metadata.json", dataset="real")
+    hu, affine = read_volume(out / "volume.nrrd")
+    expected = source.pixel_array.astype(np.float64) * float(source.RescaleSlope) + float(source.RescaleIntercept)
+    assert hu.shape == (128, 128, 4)
+    for k in range(4):
+        assert np.array_equal(hu[:, :, k], expected.T)  # [i, j] = (column, row)
+    spacing = float(source.PixelSpacing[0])
+    assert np.allclose(affine[:3, :3], np.diag([spacing, spacing, 5.0]))
+    assert np.allclose(affine[:3, 3], [float(v) for v in source.ImagePositionPatient])
+    identifiers = [
+        str(source.PatientName),
+        str(source.PatientID),
+        str(source.InstitutionName),
+        str(source.StudyDate),
+        str(source.StudyInstanceUID),
+        str(series_uid),
+        *instance_uids,
+        "DOE",
+        "MRN4711",
+        "19400101",
+    ]
+    outputs = [p.read_bytes().decode("latin-1") for p in out.rglob("*") if p.is_file()] + [caplog.text]
+    assert "ingested 4 slices" in caplog.text  # the log is there, and checked with the files
+    leaked = [value for value in identifiers for text in outputs if value in text]
+    assert not leaked
