@@ -254,3 +254,31 @@ def test_a_real_scanners_slices_ingest_exactly_and_leave_its_identifiers_behind(
     assert "ingested 4 slices" in caplog.text  # the log is there, and checked with the files
     leaked = [value for value in identifiers for text in outputs if value in text]
     assert not leaked
+
+
+def test_a_real_encoders_12_bit_lossy_jpeg_stream_is_read(tmp_path):
+    """JPEG Extended (process 2 and 4, 12-bit lossy: older PACS exports) from a real encoder — the stream of pydicom's
+    JPGExtended.dcm, given a CT header (orientation, positions, rescale) on three slices: ingest decodes it as
+    pydicom does, 12 stored bits in 16."""
+    from pydicom.data import get_testdata_file
+    from pydicom.uid import JPEGExtended12Bit, generate_uid
+
+    path = get_testdata_file("JPGExtended.dcm")
+    source = pydicom.dcmread(path)
+    assert source.file_meta.TransferSyntaxUID == JPEGExtended12Bit and source.BitsStored == 12
+    folder, series_uid = tmp_path / "series", generate_uid()
+    folder.mkdir()
+    for k in range(3):
+        ds = pydicom.dcmread(path)
+        ds.SOPClassUID = ds.file_meta.MediaStorageSOPClassUID = CTImageStorage
+        ds.SOPInstanceUID = ds.file_meta.MediaStorageSOPInstanceUID = generate_uid()
+        ds.Modality, ds.SeriesInstanceUID, ds.InstanceNumber = "CT", series_uid, k + 1
+        ds.ImageOrientationPatient, ds.ImagePositionPatient = [1, 0, 0, 0, 1, 0], [0.0, 0.0, 2.0 * k]
+        ds.SliceThickness, ds.RescaleSlope, ds.RescaleIntercept = 2.0, 1, -1024
+        ds.save_as(folder / f"slice{k}.dcm")
+    ingest_ct(folder, tmp_path / "volume.nrrd", tmp_path / "metadata.json", dataset="jpeg")
+    hu, _ = read_volume(tmp_path / "volume.nrrd")
+    expected = source.pixel_array.astype(np.float64) - 1024.0
+    assert hu.shape == (256, 1024, 3) and expected.max() > expected.min()
+    for k in range(3):
+        assert np.array_equal(hu[:, :, k], expected.T)
