@@ -10,7 +10,7 @@ Three checks go into ``segmentation/report.json`` (and a one-line warning in the
   trabecular metaphysis;
 - **volume edge**: the mask touches a face of the CT volume (computed in
   :mod:`pipeline.mesh.segmentation`).
-- **metal**: voxels at metal HU in or within a few mm of the mask (:func:`metal_check`): an implant (a plate,
+- **metal**: voxels at metal HU in the mask or within 10 mm of it (:func:`metal_check`): an implant (a plate,
   screws) that the material mapping would take for bone, with its streaks around it.
 
 The QC figure shows three orthogonal planes through the bone and six axial
