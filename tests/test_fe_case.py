@@ -204,3 +204,35 @@ def test_fe_job_memory_request_covers_the_measured_peak_without_asking_far_more(
     has never runs (the earlier rule asked for 17 GB at 206k tets)."""
     assert 1.4 * peak_mb <= job_memory_mb(tets) <= 1.6 * peak_mb
     assert job_memory_mb(None) == 8000  # mesh.target_elements null: the count is known only after meshing
+
+
+def test_the_bone_moved_rigidly_in_the_scanner_gives_the_same_figures(inputs, cases, tmp_path):
+    """The FE works in the bone's frame (bone_axes.json): the tube rotated and shifted in the scanner frame, its
+    axes and points moved alike, gives the same peaks, times and sites to round-off — no step may use the
+    scanner's axes (a forearm lies at any angle to them)."""
+    from scipy.spatial.transform import Rotation
+
+    cfg, by_phi = cases
+    rotation = Rotation.from_euler("zyx", [35.0, -20.0, 50.0], degrees=True).as_matrix()
+    shift = np.array([-180.0, 40.0, -600.0])
+    mesh = meshio.read(inputs / "radius.vtu")
+    moved = tmp_path / "moved"
+    moved.mkdir()
+    meshio.write(
+        moved / "radius.vtu", meshio.Mesh(mesh.points @ rotation.T + shift, mesh.cells, cell_data=mesh.cell_data)
+    )
+    axes = json.loads((inputs / "bone_axes.json").read_text())
+    for key in ("long_axis", "second_axis", "third_axis"):
+        axes[key] = (rotation @ np.array(axes[key])).tolist()
+    for key in ("centroid_mm", "proximal_point_mm", "distal_point_mm"):
+        axes[key] = (rotation @ np.array(axes[key]) + shift).tolist()
+    (moved / "bone_axes.json").write_text(json.dumps(axes))
+    (moved / "grf.csv").write_bytes((inputs / "grf.csv").read_bytes())
+    phis = sorted(by_phi)
+    summaries = run(moved, [tmp_path / f"out{k}" for k in range(len(phis))], phis, cfg)
+    for phi, summary in zip(phis, summaries, strict=True):
+        reference = by_phi[phi][1]
+        for field in ("von_mises", "equiv_strain"):
+            for key in ("value", "robust_value", "site_pct"):
+                assert summary[field][key] == pytest.approx(reference[field][key], rel=1e-8), (phi, field, key)
+            assert summary[field]["t_s"] == reference[field]["t_s"]
