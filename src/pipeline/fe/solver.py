@@ -341,23 +341,25 @@ class TwoLevelSolver:
         # (2.4 s and 3–4 s at 206k tets) run beside the rest of the set-up
         with ThreadPoolExecutor(1) as pool:
             coarse_factor = pool.submit(self._coarse_level, K, coarse_matrix)
+            #: 3 × 3 nodal diagonal blocks' inverses, in the smoother's numbering below
+            block_inverse = nodal_block_inverse(K, self.constrained)
             if node_order is None:  # K's own numbering: the float32 copy shares K's index arrays
                 self.order = self.inverse_order = None
-                self.smoother_matrix = RowSplit(_with_data(K, K.data.astype(np.float32)))
-                self.smoother_constrained = self.constrained
-                self.prolongation32 = RowSplit(prolongation.astype(np.float32))
-                self.block_inverse = nodal_block_inverse(K, self.constrained)
+                smoother = _with_data(K, K.data.astype(np.float32))
+                smoother_prolongation = prolongation
             else:
                 node_order = np.asarray(node_order)
                 #: DOF of each row of the smoother's numbering
                 self.order = (3 * node_order[:, None] + np.arange(3)).ravel()
                 self.inverse_order = np.empty_like(self.order)
                 self.inverse_order[self.order] = np.arange(n)
-                self.smoother_matrix = RowSplit(_permuted_float32(K, self.order))
-                self.smoother_constrained = self.constrained[self.order]
-                self.prolongation32 = RowSplit(prolongation[self.order].astype(np.float32))
-                #: 3 × 3 nodal diagonal blocks' inverses in the smoother's numbering
-                self.block_inverse = nodal_block_inverse(K, self.constrained)[node_order]
+                smoother = _permuted_float32(K, self.order)
+                smoother_prolongation = prolongation[self.order]
+                block_inverse = block_inverse[node_order]
+            self.smoother_matrix = RowSplit(smoother)
+            self.smoother_constrained = self.constrained if self.order is None else self.constrained[self.order]
+            self.prolongation32 = RowSplit(smoother_prolongation.astype(np.float32))
+            self.block_inverse = block_inverse
             self.restriction32 = self.prolongation32.matrix.T.tocsr()
             # as a block-diagonal sparse matrix: one C product instead of a batched einsum (3× faster on 16 columns)
             n_nodes = self.block_inverse.shape[0]
