@@ -88,6 +88,12 @@ additionalProperties:
           description: "Forearm: metacarpals II-V beyond the carpals, the field of view 40 mm (at 240 mm) longer distally (cutting them mid-shaft)."
           type: boolean
           default: false
+        axial_shift_mm:
+          description: "Shift of the slice positions along the limb (towards its distal end), mm: how much of the last slice at each end is bone."
+          type: number
+          minimum: -15
+          maximum: 15
+          default: 0.0
         seed:
           description: "Seed of the noise, trabecular texture, UIDs and fake patient tags."
           type: integer

@@ -452,6 +452,10 @@ class PhantomOptions:
     hand : bool
         Forearm: metacarpals II–V beyond the carpals (label 3), the field of view 40 mm (at 240 mm) longer
         distally, which cuts them mid-shaft.
+    axial_shift_mm : float
+        Shift of the slice positions along the limb (towards its distal end), mm: where the bones' ends fall
+        between slice centres, i.e. how much of the last slice at each end is bone (at 0 the 240 mm radius
+        ends exactly on slice centres of 1.5 mm slices).
     """
 
     length_mm: float = 240.0
@@ -474,6 +478,7 @@ class PhantomOptions:
     tilt_deg: float = 0.0
     elbow: bool = False
     hand: bool = False
+    axial_shift_mm: float = 0.0
 
     def __post_init__(self):
         for name in ("length_mm", "pixel_mm", "slice_mm", "fov_mm", "trabecular_hu_scale", "ulna_scale"):
@@ -490,6 +495,8 @@ class PhantomOptions:
             raise ValueError(f"phantom option anatomy must be one of {sorted(ANATOMIES)}, got {self.anatomy!r}")
         if int(self.supersample) != self.supersample or not 1 <= self.supersample <= 6:
             raise ValueError(f"phantom option supersample must be an integer 1..6, got {self.supersample}")
+        if not abs(self.axial_shift_mm) <= 15.0:
+            raise ValueError(f"phantom option axial_shift_mm must be within ±15 mm, got {self.axial_shift_mm}")
         if not -60.0 <= self.tilt_deg <= 60.0:
             raise ValueError(f"phantom option tilt_deg must be within ±60, got {self.tilt_deg}")
         if self.anatomy != "forearm" and (self.hand or self.elbow):
@@ -789,7 +796,7 @@ def _fov_s(o: PhantomOptions) -> tuple[float, float]:
 
 def _s_of_slice(o: PhantomOptions, k: np.ndarray, n_k: int) -> np.ndarray:
     """Axial coordinate ``s`` (mm) at (fractional) slice index ``k``: distal at the first or the last slice."""
-    s_first = _fov_s(o)[0]
+    s_first = _fov_s(o)[0] + o.axial_shift_mm
     if o.distal_end == "first_slice":
         return s_first + (n_k - 1) * o.slice_mm - k * o.slice_mm
     return s_first + k * o.slice_mm

@@ -46,6 +46,7 @@ from __future__ import annotations
 
 import json
 import logging
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -554,6 +555,21 @@ def _face_height(mask: np.ndarray, window: tuple[int, int]) -> np.ndarray:
     return ndi.median_filter(first[tuple(nearest)], size=window, mode="nearest")
 
 
+def _face_median(values: np.ndarray, window: tuple[int, int]) -> np.ndarray:
+    """Median of each column's value and its neighbours' over ``window``, NaN (no value) left out.
+
+    An end face is smooth over the window, so a column whose end stands out from its neighbours' is not the
+    face: across a joint thinner than the blur, a neighbour's facing cortex adds to that column's plate mass.
+    """
+    ri, rj = window[0] // 2, window[1] // 2
+    padded = np.pad(values, ((ri, ri), (rj, rj)), constant_values=np.nan)
+    ni, nj = values.shape
+    shifted = [padded[a : a + ni, b : b + nj] for a in range(window[0]) for b in range(window[1])]
+    with np.errstate(all="ignore"), warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)  # all-NaN windows: no value there
+        return np.nanmedian(np.stack(shifted), axis=0)
+
+
 def _past_a_valley(values: np.ndarray, rise_hu: float) -> np.ndarray:
     """Profile positions (index 0 outermost) outward of a valley: a drop and then a rise of more than ``rise_hu``.
 
@@ -731,7 +747,9 @@ def place_axial_ends(
         )
         placed = (np.hypot(rise_i, rise_j) <= max_slope) & np.isfinite(end)
         # voxel k's centre lies beyond the end when (face - k) > end
-        limit = np.where(placed, face - np.nan_to_num(end), -1.0)
+        # A steep side wall is placed by the in-plane edge, but next to a placed face nothing of it lies beyond that
+        # face's end.
+        limit = np.nan_to_num(_face_median(np.where(placed, face - end, np.nan), window), nan=-1.0)
         beyond_end = np.arange(nk)[None, None, :] < limit[..., None] - 1e-6
         keep &= ~axis_view(beyond_end & own)
     out = mask.copy()
