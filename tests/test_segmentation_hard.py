@@ -140,6 +140,18 @@ def test_length_within_2_mm_when_the_ends_are_off_the_slice_centres(name):
     assert abs(length_error_mm(mask, p)) <= 2.0
 
 
+@pytest.mark.parametrize("phase", [0.1, 0.15])
+def test_a_carpals_facing_cortex_across_a_0_2_mm_joint_stays_off_the_radius(phase):
+    """narrow_joints with the ends a tenth of a slice off the centres: the distal end is at most one slice long (the
+    carpal's cortex voxels the flooding gave the radius made it two slices long before they stopped counting as its
+    plate)."""
+    p = forearm_phantom(0, variant="narrow_joints", axial_shift_mm=phase * 1.5)
+    mask = segment_bone(p.hu, p.affine).mask
+    distal_k = [np.flatnonzero(m.any(axis=(0, 1)))[0] for m in (mask, p.labels == 1)]  # distal end on the first slice
+    assert distal_k[0] >= distal_k[1] - 1
+    assert abs(length_error_mm(mask, p)) <= 2.0
+
+
 def test_old_threshold_method_cuts_the_thin_ends_and_the_check_flags_it():
     """The issue's failure, reproduced: 600 HU ends the mask in flat cuts across both metaphyses."""
     p = variant("thin_ends")

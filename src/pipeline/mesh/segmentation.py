@@ -672,10 +672,15 @@ def place_axial_ends(
     thickness that mass has at the bone's cortical density (sub-slice; see
     :func:`_end_limit`), and a voxel is kept when its centre lies inside. Mass
     past a valley (a joint space crossed into the neighbour) or in another
-    bone does not count. Columns are averaged over ``face_mm`` in-plane (the
-    face is flat at that scale, the noise falls about fivefold), and only faces
-    within ``atan(max_slope)`` of the slices are placed; steeper ones are side
-    walls, placed by the in-plane edge.
+    bone does not count, nor does a voxel beyond the face that touches another
+    bone (its facing cortex, given to this bone across a joint thinner than
+    the blur). Columns are averaged over ``face_mm`` in-plane (the
+    face is flat at that scale, the noise falls about fivefold), each column's
+    end is the median of the placed ends within ``face_mm`` (a neighbour's
+    cortex across a joint thinner than the blur adds mass to a few columns
+    only), and only faces within ``atan(max_slope)`` of the slices are placed;
+    steeper ones are side walls, placed by the in-plane edge, except that
+    next to a placed face nothing of them lies beyond that face's end.
 
     Parameters
     ----------
@@ -720,18 +725,23 @@ def place_axial_ends(
         soft_hu = _soft_tissue_hu(ndi.gaussian_filter(hu.astype(np.float32), smoothing_mm / spacing), mask, spacing)
     radius = np.maximum(np.round(face_mm / spacing[:2]).astype(int), 1)
     window = (2 * radius[0] + 1, 2 * radius[1] + 1)
-    # average over the face's columns only (the bone's, not soft tissue beside it), without other bones' voxels
-    weight = own_all.any(axis=2)[..., None] & ~other_all
-    total = ndi.uniform_filter(np.where(weight, hs, 0.0).astype(np.float32), size=(*window, 1), mode="constant")
-    count = ndi.uniform_filter(weight.astype(np.float32), size=(*window, 1), mode="constant")
-    mean = np.where(count > 0, total / np.maximum(count, 1e-6), 0.0)
+    touching_other = own_all & ndi.binary_dilation(other_all, np.ones((3, 3, 3), bool))
     keep = own_all.copy()
     nk = own_all.shape[2]
     offsets = np.arange(-beyond, reference[1] + 1)
     for flip in (False, True):
         axis_view = (lambda a: a[:, :, ::-1]) if flip else (lambda a: a)
-        own, other, averaged = axis_view(own_all), axis_view(other_all), axis_view(mean)
+        own, hs_view = axis_view(own_all), axis_view(hs)
         face = _face_height(own, window)
+        # beyond the face, a voxel touching another bone is that bone's facing cortex (the joint thinner than the blur)
+        other = axis_view(other_all) | (axis_view(touching_other) & (np.arange(nk) < face[..., None]))
+        # average over the face's columns only (the bone's, not soft tissue beside it), without other bones' voxels
+        weight = own.any(axis=2)[..., None] & ~other
+        total = ndi.uniform_filter(
+            np.where(weight, hs_view, 0.0).astype(np.float32), size=(*window, 1), mode="constant"
+        )
+        count = ndi.uniform_filter(weight.astype(np.float32), size=(*window, 1), mode="constant")
+        averaged = np.where(count > 0, total / np.maximum(count, 1e-6), 0.0)
         rise_i, rise_j = np.gradient(face * spacing[2], spacing[0], spacing[1])
         index = face[..., None] + offsets
         inside_volume = (index >= 0) & (index < nk)
