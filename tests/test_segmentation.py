@@ -11,6 +11,7 @@ from scipy import ndimage as ndi
 from pipeline.ct.volume_io import mm_to_voxel, write_volume
 from pipeline.mesh.segmentation import (
     SegmentationError,
+    _open_to_outside,
     dice,
     place_axial_ends,
     roi_box_mask,
@@ -183,6 +184,21 @@ def test_end_is_placed_at_the_plate_with_sub_slice_resolution(slice_mm, neighbou
         assert np.array_equal(placed[near_end], truth[near_end])  # nothing inside the end is lost
         errors.append(int(np.flatnonzero(placed.any(axis=(0, 1)))[-1] - last))
     assert errors == [0, 0, 0, 0] if not (neighbour and slice_mm == 1.5) else max(errors) <= 1
+
+
+def test_a_joint_gap_is_open_to_the_outside_and_a_thin_bones_interior_is_not():
+    """Two blocks across a 1-voxel slot (a joint gap: a fifth of it touches the outside), and a block whose 2-voxel-thin
+    interior is sealed by a 1-voxel cortex but for a pinhole (1 of its 128 voxels touches the outside)."""
+    solid = np.zeros((14, 14, 30), bool)
+    solid[1:13, 1:13, 1:29] = True
+    valley = np.zeros_like(solid)
+    valley[1:13, 1:13, 10] = True  # the slot between the two blocks, across the whole section
+    valley[3:11, 3:11, 20:22] = True  # the interior of the upper block
+    solid[3, 2, 20] = False  # the pinhole: its cortex voxel is missing
+    is_open = _open_to_outside(valley, solid)
+    assert is_open[:, :, 10].sum() == 144 and not is_open[:, :, 20:22].any()
+    solid[3:11, 2, 20:22] = False  # a side without its cortex: 16 of the 128 voxels touch the outside
+    assert _open_to_outside(valley, solid)[3:11, 3:11, 20:22].all()
 
 
 def test_metal_beside_the_bone_is_reported_and_warned(tmp_path, phantom, mesh_config, caplog):

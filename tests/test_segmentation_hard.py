@@ -21,7 +21,7 @@ import numpy as np
 import pytest
 from scipy import ndimage as ndi
 
-from pipeline.ct.phantom import PHANTOM_VARIANTS, forearm_phantom
+from pipeline.ct.phantom import LABEL_CARPAL, PHANTOM_VARIANTS, forearm_phantom
 from pipeline.mesh.segmentation import (
     DEFAULT_SETTINGS,
     SegmentationError,
@@ -101,8 +101,8 @@ def test_at_a_tie_only_a_fringe_of_the_half_bone_slice_stays(name):
         assert mask[:, :, tie].sum() < 0.25 * truth[:, :, face].sum()
 
 
-# The slice grid moved by a fraction of a slice: the ends off the slice centres. partial_volume at full size here:
-# the 160 mm test forearm's carpals (two-thirds size, mostly cortex) get no watershed marker at ½ and ¾ of a slice.
+# The slice grid moved by a fraction of a slice: the ends off the slice centres; partial_volume at full size here
+# (the 160 mm test forearm at ½ and ¾ of a slice is the test after this one).
 SHIFTED = {**VARIANTS, "partial_volume": {}}
 
 
@@ -112,6 +112,19 @@ def test_every_variant_meets_the_targets_with_the_ends_off_the_slice_centres(nam
     slice_mm = {**PHANTOM_VARIANTS[name], **SHIFTED[name]}.get("slice_mm", 1.5)
     p = forearm_phantom(0, variant=name, **SHIFTED[name], axial_shift_mm=phase * slice_mm)
     mask, truth = segment_bone(p.hu, p.affine, seed_mm=centre_seed(p)).mask, p.labels == 1
+    assert dice(mask, truth) >= 0.95
+    assert abs(mask.sum() / truth.sum() - 1) <= 0.03
+    assert abs(length_error_mm(mask, p)) <= 2.0
+
+
+@pytest.mark.parametrize("phase", [0.5, 0.75])
+def test_a_short_forearms_small_carpals_keep_their_own_label(phase):
+    """The 160 mm forearm's carpals are two-thirds size: their trabecular interior, 3 mm thick, is a valley narrower
+    than the joint-gap top-hat. Cut out as a gap it left them no marker, and the radius flooded 370–760 of their
+    1080 voxels (+7 to +9 mm at the wrist); kept as the interior it is (sealed by the cortex), none."""
+    p = forearm_phantom(0, variant="partial_volume", length_mm=160.0, axial_shift_mm=phase * 1.5)
+    mask, truth = segment_bone(p.hu, p.affine, seed_mm=centre_seed(p)).mask, p.labels == 1
+    assert np.sum(mask & (p.labels == LABEL_CARPAL)) <= 0.01 * np.sum(p.labels == LABEL_CARPAL)
     assert dice(mask, truth) >= 0.95
     assert abs(mask.sum() / truth.sum() - 1) <= 0.03
     assert abs(length_error_mm(mask, p)) <= 2.0

@@ -420,6 +420,23 @@ def _edge_levels(hs, candidate, spacing_mm, local_max_mm, thin_shell_correction)
     return half, strict, soft
 
 
+def _open_to_outside(valley: np.ndarray, solid: np.ndarray, min_contact: float = 0.05) -> np.ndarray:
+    """The parts of ``valley`` (26-connected) open to the outside of ``solid``: a joint gap, not a bone's interior.
+
+    A joint gap is a sheet between two bones, open to the soft tissue along its rim: of its voxels a fifth or more
+    were found face-adjacent to the outside on the phantoms. The trabecular interior of a bone thinner than the
+    top-hat (a small carpal's) is a valley too, but closed by the cortex but for a voxel or two of partial volume
+    (2 % of it on the 160 mm forearm): a part is open when at least ``min_contact`` of it touches the outside.
+    """
+    parts, n = ndi.label(valley, np.ones((3, 3, 3), bool))
+    rim = ndi.binary_dilation(np.pad(~solid, 1, constant_values=True))[1:-1, 1:-1, 1:-1]
+    sizes = np.bincount(parts.ravel(), minlength=n + 1)
+    contact = np.bincount(parts[rim & valley], minlength=n + 1)
+    is_open = contact >= min_contact * np.maximum(sizes, 1)
+    is_open[0] = False
+    return is_open[parts]
+
+
 def _seal_and_fill(edge: np.ndarray, spacing_mm: np.ndarray, seal_mm: float) -> np.ndarray:
     """Close the edge set over ``seal_mm``, fill it, and drop what the closing added on the outside."""
     if seal_mm <= 0:
@@ -505,15 +522,18 @@ def whole_bone_labels(
     solid = _seal_and_fill(edge, spacing, seal_mm)
     # joint gaps: narrow valleys between brighter bone (black top-hat), below the edge level
     tophat = ndi.grey_closing(hs, footprint=ball_footprint(gap_mm, spacing)) - hs
-    gap = (tophat >= gap_hu) & (hs < strict)
+    valley = (tophat >= gap_hu) & (hs < strict) & solid
+    gap = _open_to_outside(valley, solid)
     solid &= ~gap
+    tophat[valley & ~gap] = 0.0
+    del valley
     depth = ndi.distance_transform_edt(np.pad(solid, 1), sampling=spacing)[1:-1, 1:-1, 1:-1]
     # Two end plates facing each other across a joint thinner than the blur merge into one bright sheet with no
     # valley (no top-hat): a bone's interior is not such a sheet either (white top-hat over a box of half-width
     # local_max_mm; separable, half the ball's cost), so the markers of neighbouring bones do not join
     # through it.
     sheet = hs - ndi.grey_opening(hs, size=ball_footprint(local_max_mm, spacing).shape)
-    interior = solid & (hs < interior_hu) & (tophat < gap_hu) & (sheet < gap_hu) & (depth > interior_depth_mm)
+    interior = solid & (hs < interior_hu) & (sheet < gap_hu) & (depth > interior_depth_mm)
     del depth, sheet
     cores = fill_solid(solid & (hs >= separation_hu))
     cores = ndi.distance_transform_edt(cores, sampling=spacing) > separation_mm
