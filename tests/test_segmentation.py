@@ -11,6 +11,7 @@ from scipy import ndimage as ndi
 from pipeline.ct.volume_io import mm_to_voxel, write_volume
 from pipeline.mesh.segmentation import (
     SegmentationError,
+    _markers,
     _open_to_outside,
     dice,
     place_axial_ends,
@@ -199,6 +200,24 @@ def test_a_joint_gap_is_open_to_the_outside_and_a_thin_bones_interior_is_not():
     assert is_open[:, :, 10].sum() == 144 and not is_open[:, :, 20:22].any()
     solid[3:11, 2, 20:22] = False  # a side without its cortex: 16 of the 128 voxels touch the outside
     assert _open_to_outside(valley, solid)[3:11, 3:11, 20:22].all()
+
+
+def test_a_one_voxel_chain_between_two_interiors_is_cut_and_a_bones_own_marker_kept_whole():
+    """Two 6×6×20-voxel interiors joined by a chain one voxel wide (as through a blurred joint) give two markers; a
+    single interior with a one-voxel spur, and a 2×2×2 small bone's interior (nothing survives its erosion), one each."""
+    seeds = np.zeros((30, 12, 24), bool)
+    seeds[2:8, 3:9, 2:22] = seeds[12:18, 3:9, 2:22] = True
+    seeds[8:12, 6, 11] = True  # the chain
+    seeds[22:28, 3:9, 2:22] = True
+    seeds[28, 6, 11] = True  # a spur of the third interior
+    seeds[20:22, 0:2, 0:2] = True  # the small bone
+    markers, n = _markers(seeds, min_voxels=4)
+    assert n == 4
+    blocks = [markers[2:8, 3:9, 2:22], markers[12:18, 3:9, 2:22], markers[22:28, 3:9, 2:22], markers[20:22, 0:2, 0:2]]
+    firsts = [int(block.max()) for block in blocks]
+    assert len(set(firsts)) == 4 and all(np.isin(block, [0, first]).all() for block, first in zip(blocks, firsts))
+    assert markers[28, 6, 11] == firsts[2] and (blocks[3] == firsts[3]).all()  # unsplit: kept whole
+    assert not markers[9:11, 6, 11].any()  # the chain is no marker
 
 
 def test_metal_beside_the_bone_is_reported_and_warned(tmp_path, phantom, mesh_config, caplog):

@@ -437,6 +437,36 @@ def _open_to_outside(valley: np.ndarray, solid: np.ndarray, min_contact: float =
     return is_open[parts]
 
 
+def _markers(seeds: np.ndarray, min_voxels: float, min_share: float = 0.1) -> tuple[np.ndarray, int]:
+    """One marker per bone: the components of ``seeds`` of at least ``min_voxels``, each split where one erosion
+    (6-neighbourhood) breaks it into two or more parts of at least ``min_share`` of it.
+
+    Through a joint blurred and noisy enough, a chain of voxels one voxel wide can pass the interior tests and join
+    two bones' interiors into one marker, and then one label (radius and ulna through the distal radioulnar joint
+    on blurred_noisy, one noise seed in three). A split component's marker is its eroded parts (the flooding grows
+    back what the erosion took off); every other component stays whole, so that a small bone's marker keeps its
+    reach.
+    """
+    whole, n_whole = ndi.label(seeds)
+    sizes = np.bincount(whole.ravel(), minlength=n_whole + 1)
+    eroded, n_eroded = ndi.label(ndi.binary_erosion(seeds, ndi.generate_binary_structure(3, 1)))
+    parent = np.zeros(n_eroded + 1, np.int64)
+    parent[eroded.ravel()] = whole.ravel()  # an eroded part lies inside one component
+    part_sizes = np.bincount(eroded.ravel(), minlength=n_eroded + 1)
+    big_part = (part_sizes >= np.maximum(min_voxels, min_share * sizes[parent])) & (np.arange(n_eroded + 1) > 0)
+    split = np.bincount(parent[big_part], minlength=n_whole + 1) >= 2
+    split[0] = False
+    keep_whole = (sizes >= min_voxels) & ~split
+    keep_whole[0] = False
+    big_part &= split[parent]
+    whole_ids = np.zeros(n_whole + 1, np.int32)
+    whole_ids[keep_whole] = np.arange(1, keep_whole.sum() + 1)
+    part_ids = np.zeros(n_eroded + 1, np.int32)
+    part_ids[big_part] = np.arange(keep_whole.sum() + 1, keep_whole.sum() + big_part.sum() + 1)
+    markers = np.where(split[whole], part_ids[eroded], whole_ids[whole])
+    return markers, int(keep_whole.sum() + big_part.sum())
+
+
 def _seal_and_fill(edge: np.ndarray, spacing_mm: np.ndarray, seal_mm: float) -> np.ndarray:
     """Close the edge set over ``seal_mm``, fill it, and drop what the closing added on the outside."""
     if seal_mm <= 0:
@@ -537,11 +567,8 @@ def whole_bone_labels(
     del depth, sheet
     cores = fill_solid(solid & (hs >= separation_hu))
     cores = ndi.distance_transform_edt(cores, sampling=spacing) > separation_mm
-    markers, n = ndi.label(cores | interior)
-    sizes = np.bincount(markers.ravel(), minlength=n + 1)
-    too_small = sizes * voxel_volume_mm3(affine) < min_marker_mm3
-    too_small[0] = False
-    markers[too_small[markers]] = 0
+    markers, n = _markers(cores | interior, min_marker_mm3 / voxel_volume_mm3(affine))
+    del cores, interior
     # Compact flooding: bright cortex has no top-hat, so without a cost for distance one bone's front runs along a
     # neighbour's cortex (the carpals' facing cortices) before the neighbour's own front reaches it.
     labels = watershed(tophat, markers, mask=solid, compactness=compactness).astype(np.int32)
@@ -550,7 +577,7 @@ def whole_bone_labels(
         bone = labels > 0
         outer = bone & ~ndi.binary_erosion(np.pad(bone, 1), ndi.generate_binary_structure(3, 1))[1:-1, 1:-1, 1:-1]
         labels[outer & (hs < strict)] = 0
-    return labels, {"soft_tissue_hu": soft, "markers": int(n - too_small.sum())}
+    return labels, {"soft_tissue_hu": soft, "markers": n}
 
 
 #: Placement of a bone's ends along the slice axis (:func:`place_axial_ends`): the in-plane radius over which an end
