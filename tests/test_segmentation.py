@@ -203,8 +203,9 @@ def test_a_joint_gap_is_open_to_the_outside_and_a_thin_bones_interior_is_not():
 
 
 def test_a_one_voxel_chain_between_two_interiors_is_cut_and_a_bones_own_marker_kept_whole():
-    """Two 6×6×20-voxel interiors joined by a chain one voxel wide (as through a blurred joint) give two markers; a
-    single interior with a one-voxel spur, and a 2×2×2 small bone's interior (nothing survives its erosion), one each."""
+    """Two 6×6×20-voxel interiors joined by a chain one voxel wide (as through a blurred joint) give two markers;
+    a single interior with a one-voxel spur, and a 2×2×2 small bone's interior (nothing survives its erosion), one
+    each."""
     seeds = np.zeros((30, 12, 24), bool)
     seeds[2:8, 3:9, 2:22] = seeds[12:18, 3:9, 2:22] = True
     seeds[8:12, 6, 11] = True  # the chain

@@ -130,6 +130,17 @@ def test_a_short_forearms_small_carpals_keep_their_own_label(phase):
     assert abs(length_error_mm(mask, p)) <= 2.0
 
 
+def test_radius_and_ulna_stay_apart_through_the_blurred_radioulnar_joint_on_another_noise_seed():
+    """blurred_noisy drawn with noise seed 2: a chain of voxels one voxel wide through the blurred distal radioulnar
+    joint passed the interior tests and joined the two bones' markers (Dice 0.68, +88 % volume: the ulna in the mask)
+    until markers were split where one erosion breaks them."""
+    p = forearm_phantom(2, variant="blurred_noisy")
+    mask, truth = segment_bone(p.hu, p.affine, seed_mm=centre_seed(p)).mask, p.labels == 1
+    assert dice(mask, truth) >= 0.95
+    assert abs(mask.sum() / truth.sum() - 1) <= 0.03
+    assert np.sum(mask & (p.labels >= 2)) <= 0.01 * truth.sum()
+
+
 @pytest.mark.parametrize("name", ENDS_ON_SLICE_CENTRES)
 def test_tie_masks_are_within_2_mm_of_the_design_length_where_the_voxel_truth_falls_short(name):
     """At a tie the voxel truth leaves the half-bone slice out at both ends: it is 1.4 mm short of the length the
