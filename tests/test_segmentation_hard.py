@@ -76,13 +76,20 @@ def length_error_mm(mask, p):
     return mask_length_mm(mask, p.affine, axis) - mask_length_mm(p.labels == 1, p.affine, axis)
 
 
+def assert_meets_the_targets(mask, p, length_bound_mm: float | None = 2.0):
+    """The issue's targets against the phantom's truth: Dice ≥ 0.95, volume within 3 %, length within the bound."""
+    truth = p.labels == 1
+    assert dice(mask, truth) >= 0.95
+    assert abs(mask.sum() / truth.sum() - 1) <= 0.03
+    if length_bound_mm is not None:
+        assert abs(length_error_mm(mask, p)) <= length_bound_mm
+
+
 @pytest.mark.parametrize("name", list(VARIANTS))
 def test_whole_bone_matches_the_ground_truth_on_every_variant(name):
     p, seg = variant(name), segmented(name)
     truth = p.labels == 1
-    assert dice(seg.mask, truth) >= 0.95
-    assert abs(seg.mask.sum() / truth.sum() - 1) <= 0.03
-    assert abs(length_error_mm(seg.mask, p)) <= LENGTH_BOUND_MM[name]
+    assert_meets_the_targets(seg.mask, p, LENGTH_BOUND_MM[name])
     # touching bones stay separated: < 1 % of the mask belongs to another bone
     assert np.sum(seg.mask & (p.labels >= 2)) <= 0.01 * truth.sum()
     assert not any(end["cut_plane"] for end in end_checks(seg.mask, p.hu, p.affine, seg.labels)["ends"])
@@ -111,10 +118,7 @@ SHIFTED = {**VARIANTS, "partial_volume": {}}
 def test_every_variant_meets_the_targets_with_the_ends_off_the_slice_centres(name, phase):
     slice_mm = {**PHANTOM_VARIANTS[name], **SHIFTED[name]}.get("slice_mm", 1.5)
     p = forearm_phantom(0, variant=name, **SHIFTED[name], axial_shift_mm=phase * slice_mm)
-    mask, truth = segment_bone(p.hu, p.affine, seed_mm=centre_seed(p)).mask, p.labels == 1
-    assert dice(mask, truth) >= 0.95
-    assert abs(mask.sum() / truth.sum() - 1) <= 0.03
-    assert abs(length_error_mm(mask, p)) <= 2.0
+    assert_meets_the_targets(segment_bone(p.hu, p.affine, seed_mm=centre_seed(p)).mask, p)
 
 
 @pytest.mark.parametrize("phase", [0.5, 0.75])
@@ -123,11 +127,9 @@ def test_a_short_forearms_small_carpals_keep_their_own_label(phase):
     than the joint-gap top-hat. Cut out as a gap it left them no marker, and the radius flooded 370–760 of their
     1080 voxels (+7 to +9 mm at the wrist); kept as the interior it is (sealed by the cortex), none."""
     p = forearm_phantom(0, variant="partial_volume", length_mm=160.0, axial_shift_mm=phase * 1.5)
-    mask, truth = segment_bone(p.hu, p.affine, seed_mm=centre_seed(p)).mask, p.labels == 1
+    mask = segment_bone(p.hu, p.affine, seed_mm=centre_seed(p)).mask
     assert np.sum(mask & (p.labels == LABEL_CARPAL)) <= 0.01 * np.sum(p.labels == LABEL_CARPAL)
-    assert dice(mask, truth) >= 0.95
-    assert abs(mask.sum() / truth.sum() - 1) <= 0.03
-    assert abs(length_error_mm(mask, p)) <= 2.0
+    assert_meets_the_targets(mask, p)
 
 
 def test_radius_and_ulna_stay_apart_through_the_blurred_radioulnar_joint_on_another_noise_seed():
@@ -135,10 +137,9 @@ def test_radius_and_ulna_stay_apart_through_the_blurred_radioulnar_joint_on_anot
     joint passed the interior tests and joined the two bones' markers (Dice 0.68, +88 % volume: the ulna in the mask)
     until markers were split where one erosion breaks them."""
     p = forearm_phantom(2, variant="blurred_noisy")
-    mask, truth = segment_bone(p.hu, p.affine, seed_mm=centre_seed(p)).mask, p.labels == 1
-    assert dice(mask, truth) >= 0.95
-    assert abs(mask.sum() / truth.sum() - 1) <= 0.03
-    assert np.sum(mask & (p.labels >= 2)) <= 0.01 * truth.sum()
+    mask = segment_bone(p.hu, p.affine, seed_mm=centre_seed(p)).mask
+    assert_meets_the_targets(mask, p, length_bound_mm=None)  # at its tie the length is one slice long at each end
+    assert np.sum(mask & (p.labels >= 2)) <= 0.01 * np.sum(p.labels == 1)
 
 
 @pytest.mark.parametrize("name", ENDS_ON_SLICE_CENTRES)
@@ -158,10 +159,7 @@ def test_tie_masks_are_within_2_mm_of_the_design_length_where_the_voxel_truth_fa
 def test_length_within_2_mm_when_the_ends_are_off_the_slice_centres(name):
     """1.25 mm slices put both ends of the 240 mm radius at 0.8 of a slice: no tie, and the targets hold."""
     p = forearm_phantom(0, variant=name, slice_mm=1.25)
-    mask, truth = segment_bone(p.hu, p.affine).mask, p.labels == 1
-    assert dice(mask, truth) >= 0.95
-    assert abs(mask.sum() / truth.sum() - 1) <= 0.03
-    assert abs(length_error_mm(mask, p)) <= 2.0
+    assert_meets_the_targets(segment_bone(p.hu, p.affine).mask, p)
 
 
 @pytest.mark.parametrize("phase", [0.1, 0.15])
@@ -280,10 +278,9 @@ def test_an_elbow_in_view_is_no_wrist_and_stays_off_the_radius():
     truth = p.labels == 1
     assert dice(seg.mask, truth) >= 0.95 and np.sum(seg.mask & capitulum) <= 0.01 * truth.sum()
     fine = forearm_phantom(0, variant="elbow", slice_mm=1.25)
-    fine_seg, truth = segment_bone(fine.hu, fine.affine), fine.labels == 1
+    fine_seg = segment_bone(fine.hu, fine.affine)
     mask = fine_seg.mask
-    assert dice(mask, truth) >= 0.95 and abs(mask.sum() / truth.sum() - 1) <= 0.03
-    assert abs(length_error_mm(mask, fine)) <= 2.0
+    assert_meets_the_targets(mask, fine)
     assert not any(end["cut_plane"] for end in end_checks(mask, fine.hu, fine.affine, fine_seg.labels)["ends"])
 
 
@@ -300,8 +297,7 @@ def test_auto_finds_the_radius_with_the_hand_in_view():
     assert sum(length < 0.25 * lengths[0] for length in lengths) >= 2  # metacarpals found as long bones
     assert seg.selection["rule"] == "wider at the wrist"
     truth = p.labels == 1
-    assert dice(seg.mask, truth) >= 0.95 and abs(seg.mask.sum() / truth.sum() - 1) <= 0.03
-    assert abs(length_error_mm(seg.mask, p)) <= 2.0
+    assert_meets_the_targets(seg.mask, p)
     assert np.sum(seg.mask & (p.labels >= 2)) <= 0.01 * truth.sum()
     assert not any(end["cut_plane"] for end in end_checks(seg.mask, p.hu, p.affine, seg.labels)["ends"])
 

@@ -423,10 +423,10 @@ def _edge_levels(hs, candidate, spacing_mm, local_max_mm, thin_shell_correction)
 def _open_to_outside(valley: np.ndarray, solid: np.ndarray, min_contact: float = 0.05) -> np.ndarray:
     """The parts of ``valley`` (26-connected) open to the outside of ``solid``: a joint gap, not a bone's interior.
 
-    A joint gap is a sheet between two bones, open to the soft tissue along its rim: of its voxels a fifth or more
-    were found face-adjacent to the outside on the phantoms. The trabecular interior of a bone thinner than the
-    top-hat (a small carpal's) is a valley too, but closed by the cortex but for a voxel or two of partial volume
-    (2 % of it on the 160 mm forearm): a part is open when at least ``min_contact`` of it touches the outside.
+    A joint gap is a sheet between two bones, open to the soft tissue along its rim: on the phantoms 18 % or more
+    of a gap's voxels are face-adjacent to the outside. The trabecular interior of a bone thinner than the top-hat
+    (a small carpal's) is a valley too, which its cortex closes except for a voxel or two of partial volume (2 % of
+    it on the 160 mm forearm): a part is open when at least ``min_contact`` of it touches the outside.
     """
     parts, n = ndi.label(valley, np.ones((3, 3, 3), bool))
     rim = ndi.binary_dilation(np.pad(~solid, 1, constant_values=True))[1:-1, 1:-1, 1:-1]
@@ -612,7 +612,7 @@ def _face_median(values: np.ndarray, window: tuple[int, int]) -> np.ndarray:
     padded = np.pad(values, ((ri, ri), (rj, rj)), constant_values=np.nan)
     ni, nj = values.shape
     shifted = [padded[a : a + ni, b : b + nj] for a in range(window[0]) for b in range(window[1])]
-    with np.errstate(all="ignore"), warnings.catch_warnings():
+    with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)  # all-NaN windows: no value there
         return np.nanmedian(np.stack(shifted), axis=0)
 
