@@ -169,6 +169,7 @@ def job_memory_mb(n_elements: int | None) -> int:
     >>> job_memory_mb(3000), job_memory_mb(15751), job_memory_mb(200000)
     (1000, 1505, 6300)
     """
+    # here, not at the top: the Snakefile imports this module at every parse, and dynamics brings scipy and skfem
     from pipeline.fe.dynamics import DIRECT_MAX_FREE_DOFS
 
     if n_elements is None:
