@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 from scipy import ndimage
 
-from pipeline.ct.phantom import LABEL_CARPAL, LABEL_RADIUS, LABEL_ULNA, forearm_phantom
+from pipeline.ct.phantom import LABEL_CARPAL, LABEL_RADIUS, LABEL_ULNA, ends_on_slice_centres, forearm_phantom
 
 PIXEL, SLICE = 0.977, 1.5
 
@@ -97,6 +97,19 @@ def test_soft_tissue_and_air(clean):
     assert row.min() == pytest.approx(-1000.0)
     fat = row[(row > -130) & (row < -70)]
     assert fat.size >= 4 and abs(np.median(fat) + 100) <= 10
+
+
+def test_at_ends_on_slice_centres_a_hundredth_of_a_slice_moves_the_truths_end_by_a_slice():
+    """The 240 mm radius is 160 slices: both its ends lie on slice centres, and the label volume's length is only
+    known to a slice there. Moving the grid by 1 % of a slice adds a slice at one end (the dome's tip: a few voxels)."""
+    ends, ties = {}, {}
+    for shift_mm in (-0.015, 0.0, 0.015):
+        p = forearm_phantom(0, variant="thin_ends", axial_shift_mm=shift_mm)
+        k = np.flatnonzero((p.labels == LABEL_RADIUS).any(axis=(0, 1)))
+        ends[shift_mm], ties[shift_mm] = (int(k[0]), int(k[-1])), ends_on_slice_centres(p.options)
+    assert ties == {-0.015: (False, False), 0.0: (True, True), 0.015: (False, False)}
+    distal, proximal = ends[0.0]  # distal at the first slice
+    assert ends[-0.015] == (distal - 1, proximal) and ends[0.015] == (distal, proximal + 1)
 
 
 def test_ulna_and_carpals_touch_the_radius_through_sub_voxel_joints(clean, realistic):

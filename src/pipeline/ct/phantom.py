@@ -802,6 +802,38 @@ def _s_of_slice(o: PhantomOptions, k: np.ndarray, n_k: int) -> np.ndarray:
     return s_first + k * o.slice_mm
 
 
+def ends_on_slice_centres(o: PhantomOptions) -> tuple[bool, bool]:
+    """Whether each end of the target bone (proximal, distal) lies on a slice centre.
+
+    There the slice beyond the label volume's end is half bone on the bone's axis, and the label
+    volume's length is a knife edge: moving the slice grid by 1 % of a slice adds that slice at one end
+    (the few voxels of the dome's tip), so the truth's length is only known to one slice at such an end.
+    A tilted limb crosses the slices obliquely and has no such slice.
+
+    Parameters
+    ----------
+    o : PhantomOptions
+        The phantom's options.
+
+    Returns
+    -------
+    tuple of bool
+        ``(proximal, distal)``.
+
+    Examples
+    --------
+    >>> ends_on_slice_centres(PhantomOptions())  # 240 mm = 160 slices of 1.5 mm
+    (True, True)
+    >>> ends_on_slice_centres(PhantomOptions(axial_shift_mm=0.375))
+    (False, False)
+    """
+    if o.tilt_deg:
+        return False, False
+    n_k = int(phantom_grid(o)[0][2])
+    slice_s = _s_of_slice(o, np.arange(n_k), n_k)
+    return tuple(bool(np.min(np.abs(slice_s - end_s)) < 1e-6 * o.slice_mm) for end_s in (0.0, o.length_mm))
+
+
 def _render_on_grid(o: PhantomOptions, shape) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Noise-free HU, trabecular weight and label fractions on the scanner grid of an untilted limb."""
     n = int(o.supersample)
