@@ -174,6 +174,18 @@ def test_length_within_2_mm_when_the_ends_are_off_the_slice_centres(name):
     assert_meets_the_targets(segment_bone(p.hu, p.affine).mask, p)
 
 
+def test_the_oblique_forearm_at_1_mm_slices_keeps_its_tilted_ends():
+    """At 1.0 mm slices the 2.5 mm ball of the local maximum reached two slices along the axis, and at the tilted
+    ends the neighbouring bones' brighter cortex (the ulna beside the radial head) set the edge level: the thin
+    end shells fell below it, the ends were left unsealed and 1340 and 1520 truth voxels were lost (volume −4.6 %,
+    length −3.1 mm on this draw). Reaching no further than 1.5 mm along the slice axis, the targets hold."""
+    p = forearm_phantom(1, variant="oblique", slice_mm=1.0, axial_shift_mm=0.3)
+    mask = segment_bone(p.hu, p.affine, seed_mm=centre_seed(p)).mask
+    assert_meets_the_targets(mask, p)
+    old = segment_bone(p.hu, p.affine, seed_mm=centre_seed(p), local_max_axial_mm=2.5).mask  # the whole ball
+    assert old.sum() / np.sum(p.labels == 1) - 1 < -0.04
+
+
 @pytest.mark.parametrize("phase", [0.1, 0.15])
 def test_a_carpals_facing_cortex_across_a_0_2_mm_joint_stays_off_the_radius(phase):
     """narrow_joints with the ends a tenth of a slice off the centres: the distal end is at most one slice long (the

@@ -34,6 +34,12 @@ properties:
     exclusiveMinimum: 0
     maximum: 10
     default: 2.5
+  local_max_axial_mm:
+    description: "whole_bone: reach of that neighbourhood along the slice axis, mm, at most (at least the adjacent slices; one 1.5 mm slice: further along a finer slice axis it takes a neighbouring bone's brighter cortex across a tilted joint)."
+    type: number
+    exclusiveMinimum: 0
+    maximum: 10
+    default: 1.5
   seal_mm:
     description: "whole_bone: closing radius that seals holes in a thin shell before the filling, mm (what it adds outside the bone is removed again)."
     type: number

@@ -401,17 +401,37 @@ def _soft_tissue_hu(hs: np.ndarray, candidate: np.ndarray, spacing_mm: np.ndarra
     return float(np.clip(np.median(values), -150.0, 100.0)) if values.size else 0.0
 
 
-def _edge_levels(hs, candidate, spacing_mm, local_max_mm, thin_shell_correction):
+def local_max_footprint(radius_mm: float, axial_mm: float, spacing_mm: np.ndarray) -> np.ndarray:
+    """The ball of ``radius_mm`` cut to ``±axial_mm`` along the slice axis (the last array axis), keeping at
+    least the adjacent slices.
+
+    Examples
+    --------
+    >>> spacing = np.array([1.0, 1.0, 1.0])
+    >>> local_max_footprint(2.5, 1.5, spacing).shape, ball_footprint(2.5, spacing).shape
+    ((5, 5, 3), (5, 5, 5))
+    >>> [np.array_equal(local_max_footprint(2.5, 1.5, spacing * s), ball_footprint(2.5, spacing * s)) for s in (1.5, 2)]
+    [True, True]
+    """
+    ball = ball_footprint(radius_mm, spacing_mm)
+    centre = ball.shape[2] // 2
+    reach = max(int(np.floor(axial_mm / float(spacing_mm[2]) + 1e-9)), 1)
+    return ball[:, :, max(centre - reach, 0) : centre + reach + 1]
+
+
+def _edge_levels(hs, candidate, spacing_mm, local_max_mm, local_max_axial_mm, thin_shell_correction):
     """Local half-maximum edge level and its thin-shell-corrected version (HU), and the soft-tissue level.
 
-    The half maximum is ``soft + 0.5 (local max − soft)``. Where the local
+    The half maximum is ``soft + 0.5 (local max − soft)``, the local maximum
+    taken over :func:`local_max_footprint`. Where the local
     maximum is well below the bone's cortical level (a shell thinner than the
     blur), the corrected level moves towards the local maximum by
     ``thin_shell_correction × (1 − contrast ratio)``.
     """
     soft = _soft_tissue_hu(hs, candidate, spacing_mm)
     local_max = ndi.maximum_filter(
-        np.where(candidate, hs, np.float32(-1000.0)), footprint=ball_footprint(local_max_mm, spacing_mm)
+        np.where(candidate, hs, np.float32(-1000.0)),
+        footprint=local_max_footprint(local_max_mm, local_max_axial_mm, spacing_mm),
     )
     half = soft + 0.5 * (local_max - soft)
     cortical = float(np.percentile(hs[candidate], 99))
@@ -487,6 +507,7 @@ def whole_bone_labels(
     low_hu: float = 150.0,
     smoothing_mm: float = 0.5,
     local_max_mm: float = 2.5,
+    local_max_axial_mm: float = 1.5,
     seal_mm: float = 1.6,
     gap_mm: float = 1.5,
     gap_hu: float = 200.0,
@@ -512,6 +533,10 @@ def whole_bone_labels(
         Gaussian σ of the smoothing before any decision, mm.
     local_max_mm : float
         Radius of the neighbourhood whose brightest bone sets the local edge level, mm.
+    local_max_axial_mm : float
+        Its reach along the slice axis, mm, at most (at least the adjacent slices): one 1.5 mm slice, as
+        the default was set on; a ball reaching further along a finer slice axis takes a neighbouring
+        bone's brighter cortex across a tilted joint for this bone's own (docs/decisions.md).
     seal_mm : float
         Closing radius that seals holes in a thin shell before filling, mm.
     gap_mm, gap_hu : float
@@ -546,7 +571,7 @@ def whole_bone_labels(
         )
     if not candidate.any():
         return np.zeros(hu.shape, np.int32), {"soft_tissue_hu": None, "markers": 0}
-    half, strict, soft = _edge_levels(hs, candidate, spacing, local_max_mm, thin_shell_correction)
+    half, strict, soft = _edge_levels(hs, candidate, spacing, local_max_mm, local_max_axial_mm, thin_shell_correction)
     edge = candidate & (hs >= np.maximum(half, low_hu))
     del half
     solid = _seal_and_fill(edge, spacing, seal_mm)
@@ -1186,6 +1211,7 @@ WHOLE_BONE_KEYS = (
     "low_hu",
     "smoothing_mm",
     "local_max_mm",
+    "local_max_axial_mm",
     "seal_mm",
     "gap_mm",
     "gap_hu",
@@ -1314,6 +1340,7 @@ DEFAULT_SETTINGS = {
     "low_hu": 150.0,
     "smoothing_mm": 0.5,
     "local_max_mm": 2.5,
+    "local_max_axial_mm": 1.5,
     "seal_mm": 1.6,
     "gap_mm": 1.5,
     "gap_hu": 200.0,
