@@ -13,6 +13,7 @@ from pipeline.mesh.segmentation import (
     SegmentationError,
     _markers,
     _open_to_outside,
+    bridge_axial_gaps,
     dice,
     place_axial_ends,
     roi_box_mask,
@@ -219,6 +220,26 @@ def test_a_one_voxel_chain_between_two_interiors_is_cut_and_a_bones_own_marker_k
     assert len(set(firsts)) == 4 and all(np.isin(block, [0, first]).all() for block, first in zip(blocks, firsts))
     assert markers[28, 6, 11] == firsts[2] and (blocks[3] == firsts[3]).all()  # unsplit: kept whole
     assert not markers[9:11, 6, 11].any()  # the chain is no marker
+
+
+def test_an_interior_open_in_one_slice_is_bridged_and_a_joint_between_two_interiors_is_not():
+    """A tube (ring = edge) filled in every slice but the middle one: the middle is filled. Two bones along the axis,
+    interiors apart by both end plates (edge) and the joint space: nothing is added."""
+    ring = np.zeros((7, 7, 9), bool)
+    ring[[0, -1], :, :] = ring[:, [0, -1], :] = True
+    solid = ring.copy()
+    solid[1:-1, 1:-1, :] = True
+    solid[1:-1, 1:-1, 4] = False
+    assert bridge_axial_gaps(solid, ring).sum() - solid.sum() == 25
+    assert (bridge_axial_gaps(solid, ring) == (ring | np.pad(np.ones((5, 5, 9), bool), ((1, 1), (1, 1), (0, 0))))).all()
+    plates = np.zeros_like(ring)
+    plates[:, :, [3, 5]] = True  # end plates facing across the joint space at slice 4
+    bones = ring.copy()
+    bones[:, :, 4] = False
+    bones |= plates
+    bones[1:-1, 1:-1, :3] = bones[1:-1, 1:-1, 6:] = True
+    assert (bridge_axial_gaps(bones, (ring & ~np.isin(np.arange(9), [4])) | plates) == bones).all()
+    assert (bridge_axial_gaps(bones, (ring & ~np.isin(np.arange(9), [4])) | plates, slices=2) != bones).any()
 
 
 def test_metal_beside_the_bone_is_reported_and_warned(tmp_path, phantom, mesh_config, caplog):

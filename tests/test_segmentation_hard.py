@@ -186,6 +186,22 @@ def test_the_oblique_forearm_at_1_mm_slices_keeps_its_tilted_ends():
     assert old.sum() / np.sum(p.labels == 1) - 1 < -0.04
 
 
+@pytest.mark.parametrize(
+    ("name", "options"),
+    [
+        ("narrow_joints", {"trabecular_hu_scale": 0.4}),
+        ("lower_leg", {**VARIANTS["lower_leg"], "trabecular_hu_scale": 0.5}),
+    ],
+)
+def test_osteoporotic_trabecular_ends_are_kept(name, options):
+    """Trabecular bone at 0.4–0.5 of the variants' density (the wrist's 80–150 HU, the tibial plateau's 90–120 HU,
+    the low end of real CT): the thin end shell is closed in most slices but broken by the noise in some, whose
+    interiors the filling left open, and the ends were cut (narrow_joints −22.7 % volume, length −19.6 mm; the lower
+    leg −6.4 %) until an interior open in one slice between filled ones was bridged."""
+    p = forearm_phantom(0, variant=name, **options)
+    assert_meets_the_targets(segment_bone(p.hu, p.affine, seed_mm=centre_seed(p)).mask, p)
+
+
 @pytest.mark.parametrize("phase", [0.1, 0.15])
 def test_a_carpals_facing_cortex_across_a_0_2_mm_joint_stays_off_the_radius(phase):
     """narrow_joints with the ends a tenth of a slice off the centres: the distal end is at most one slice long (the

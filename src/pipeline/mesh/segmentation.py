@@ -487,14 +487,43 @@ def _markers(seeds: np.ndarray, min_voxels: float, min_share: float = 0.1) -> tu
     return markers, int(keep_whole.sum() + big_part.sum())
 
 
+def bridge_axial_gaps(solid: np.ndarray, edge: np.ndarray, slices: int = 1) -> np.ndarray:
+    """``solid`` with every voxel filled that has filled interior (``solid`` but not ``edge``) within ``slices``
+    slices on both sides along the slice axis (the last array axis).
+
+    A thin end shell over dim trabecular bone is closed in most slices but broken by the noise in some: the
+    slice filling leaves those slices' interiors open, and the 3-D filling leaks through them to the outside.
+    Across a joint the interiors of two bones are apart by both end plates (edge) and the joint space, so a
+    single slice does not join them.
+
+    Examples
+    --------
+    >>> ring = np.zeros((5, 5, 3), bool)
+    >>> ring[0, :, :] = ring[-1, :, :] = ring[:, 0, :] = ring[:, -1, :] = True
+    >>> solid = ring.copy()
+    >>> solid[1:-1, 1:-1, 0] = solid[1:-1, 1:-1, 2] = True  # filled above and below, open in the middle slice
+    >>> int(solid.sum()), int(bridge_axial_gaps(solid, ring).sum())
+    (66, 75)
+    """
+    interior = solid & ~edge
+    above, below = np.zeros_like(solid), np.zeros_like(solid)
+    for d in range(1, slices + 1):
+        above[:, :, d:] |= interior[:, :, :-d]
+        below[:, :, :-d] |= interior[:, :, d:]
+    return solid | (above & below)
+
+
 def _seal_and_fill(edge: np.ndarray, spacing_mm: np.ndarray, seal_mm: float) -> np.ndarray:
-    """Close the edge set over ``seal_mm``, fill it, and drop what the closing added on the outside."""
+    """Close the edge set over ``seal_mm``, fill it, bridge interiors open in single slices (:func:`bridge_axial_gaps`,
+    over ``seal_mm`` along the slice axis, at least one slice), fill again, and drop what the closing added on the
+    outside."""
     if seal_mm <= 0:
         return fill_solid(edge)
     footprint = ball_footprint(seal_mm, spacing_mm)
     pad = max(footprint.shape) // 2 + 1
     closed = ndi.binary_closing(np.pad(edge, pad), footprint)[pad:-pad, pad:-pad, pad:-pad]
-    filled = fill_solid(closed)
+    slices = max(int(np.floor(seal_mm / float(spacing_mm[2]) + 1e-9)), 1)
+    filled = fill_solid(bridge_axial_gaps(fill_solid(closed), closed, slices))
     near_outside = ndi.binary_dilation(np.pad(~filled, 1, constant_values=True), footprint)[1:-1, 1:-1, 1:-1]
     return filled & ~(closed & ~edge & near_outside)
 
