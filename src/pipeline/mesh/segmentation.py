@@ -17,8 +17,10 @@ trabecular bone at 100–400 HU (``shared/notes/real-ct-facts.md``). A fixed
    sits at the half-maximum of a thick shaft cortex and of a thin end shell alike.
 3. **Gap closing and hole filling** — the edge set is closed over
    ``seal_mm`` (sub-millimetre holes of a thin shell) and filled in 3-D and in
-   every slice; what the closing added on the outside (webs between bones) is
-   removed again, what it enclosed (trabecular interior, marrow) is kept.
+   every slice, an interior open in single slices between filled ones bridged
+   (:func:`bridge_axial_gaps`); what the closing added on the outside (webs
+   between bones) is removed again, what it enclosed (trabecular interior,
+   marrow) is kept.
 4. **Separating touching bones** — markers are the cortical cores (filled bone
    ≥ ``separation_hu`` eroded by ``separation_mm``) joined with each bone's
    interior (below ``interior_hu``, deeper than ``interior_depth_mm``, not in a
