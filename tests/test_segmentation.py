@@ -222,24 +222,25 @@ def test_a_one_voxel_chain_between_two_interiors_is_cut_and_a_bones_own_marker_k
     assert not markers[9:11, 6, 11].any()  # the chain is no marker
 
 
-def test_an_interior_open_in_one_slice_is_bridged_and_a_joint_between_two_interiors_is_not():
-    """A tube (ring = edge) filled in every slice but the middle one: the middle is filled. Two bones along the axis,
-    interiors apart by both end plates (edge) and the joint space: nothing is added."""
+@pytest.mark.parametrize("open_slices", [1, 2, 3])
+def test_an_interior_open_in_one_or_two_slices_is_bridged_and_a_joint_between_two_interiors_is_not(open_slices):
+    """A tube (ring = edge) filled in every slice but one to three middle ones: one or two are filled, three stay
+    open. Two bones along the axis, interiors apart by both end plates (edge) and the joint space: nothing added."""
     ring = np.zeros((7, 7, 9), bool)
     ring[[0, -1], :, :] = ring[:, [0, -1], :] = True
-    solid = ring.copy()
-    solid[1:-1, 1:-1, :] = True
-    solid[1:-1, 1:-1, 4] = False
-    assert bridge_axial_gaps(solid, ring).sum() - solid.sum() == 25
-    assert (bridge_axial_gaps(solid, ring) == (ring | np.pad(np.ones((5, 5, 9), bool), ((1, 1), (1, 1), (0, 0))))).all()
+    full = ring.copy()
+    full[1:-1, 1:-1, :] = True
+    solid = full.copy()
+    solid[1:-1, 1:-1, 3 : 3 + open_slices] = False
+    assert (bridge_axial_gaps(solid, ring) == (full if open_slices <= 2 else solid)).all()
     plates = np.zeros_like(ring)
     plates[:, :, [3, 5]] = True  # end plates facing across the joint space at slice 4
-    bones = ring.copy()
-    bones[:, :, 4] = False
-    bones |= plates
+    edge = ring.copy()
+    edge[:, :, 4] = False
+    edge |= plates
+    bones = edge.copy()
     bones[1:-1, 1:-1, :3] = bones[1:-1, 1:-1, 6:] = True
-    assert (bridge_axial_gaps(bones, (ring & ~np.isin(np.arange(9), [4])) | plates) == bones).all()
-    assert (bridge_axial_gaps(bones, (ring & ~np.isin(np.arange(9), [4])) | plates, slices=2) != bones).any()
+    assert (bridge_axial_gaps(bones, edge, slices=3) == bones).all()
 
 
 def test_metal_beside_the_bone_is_reported_and_warned(tmp_path, phantom, mesh_config, caplog):

@@ -187,17 +187,16 @@ def test_the_oblique_forearm_at_1_mm_slices_keeps_its_tilted_ends():
 
 
 @pytest.mark.parametrize(
-    ("name", "options"),
-    [
-        ("narrow_joints", {"trabecular_hu_scale": 0.4}),
-        ("lower_leg", {**VARIANTS["lower_leg"], "trabecular_hu_scale": 0.5}),
-    ],
+    ("name", "scale"),
+    [("narrow_joints", 0.4), ("lower_leg", 0.4), ("lower_leg", 0.5)],
+    ids=["wrist", "leg0.4", "leg0.5"],
 )
-def test_osteoporotic_trabecular_ends_are_kept(name, options):
-    """Trabecular bone at 0.4–0.5 of the variants' density (the wrist's 80–150 HU, the tibial plateau's 90–120 HU,
-    the low end of real CT): the thin end shell is closed in most slices but broken by the noise in some, whose
-    interiors the filling left open, and the ends were cut (narrow_joints −22.7 % volume, length −19.6 mm; the lower
-    leg −6.4 %) until an interior open in one slice between filled ones was bridged."""
+def test_osteoporotic_trabecular_ends_are_kept(name, scale):
+    """Trabecular bone at 0.4–0.5 of the variants' density (the wrist's 80–150 HU, the tibial plateau's 70–120 HU,
+    the low end of real CT): the thin end shell is closed in most slices but broken by the noise in one or two,
+    whose interiors the filling left open, and the ends were cut (narrow_joints −22.7 % volume, length −19.6 mm; the
+    lower leg −7.5 and −6.4 %) until interiors open in one or two slices between filled ones were bridged."""
+    options = {**VARIANTS[name], "trabecular_hu_scale": scale}
     p = forearm_phantom(0, variant=name, **options)
     assert_meets_the_targets(segment_bone(p.hu, p.affine, seed_mm=centre_seed(p)).mask, p)
 

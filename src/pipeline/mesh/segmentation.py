@@ -489,43 +489,48 @@ def _markers(seeds: np.ndarray, min_voxels: float, min_share: float = 0.1) -> tu
     return markers, int(keep_whole.sum() + big_part.sum())
 
 
-def bridge_axial_gaps(solid: np.ndarray, edge: np.ndarray, slices: int = 1) -> np.ndarray:
-    """``solid`` with every voxel filled that has filled interior (``solid`` but not ``edge``) within ``slices``
-    slices on both sides along the slice axis (the last array axis).
+def bridge_axial_gaps(solid: np.ndarray, edge: np.ndarray, slices: int = 2) -> np.ndarray:
+    """``solid`` with every run of at most ``slices`` unfilled voxels along the slice axis (the last array axis)
+    filled where filled interior (``solid`` but not ``edge``) lies directly on both sides of it.
 
-    A thin end shell over dim trabecular bone is closed in most slices but broken by the noise in some: the
+    A thin end shell over dim trabecular bone is closed in most slices but broken by the noise in one or two: the
     slice filling leaves those slices' interiors open, and the 3-D filling leaks through them to the outside.
-    Across a joint the interiors of two bones are apart by both end plates (edge) and the joint space, so a
-    single slice does not join them.
+    Across a joint the interiors of two bones are apart by both end plates (edge) and the joint space: the run
+    between them is bounded by edge, not interior, and stays open.
 
     Examples
     --------
-    >>> ring = np.zeros((5, 5, 3), bool)
+    >>> ring = np.zeros((5, 5, 4), bool)
     >>> ring[0, :, :] = ring[-1, :, :] = ring[:, 0, :] = ring[:, -1, :] = True
     >>> solid = ring.copy()
-    >>> solid[1:-1, 1:-1, 0] = solid[1:-1, 1:-1, 2] = True  # filled above and below, open in the middle slice
-    >>> int(solid.sum()), int(bridge_axial_gaps(solid, ring).sum())
-    (66, 75)
+    >>> solid[1:-1, 1:-1, [0, 3]] = True  # filled at both ends, open in the two slices between
+    >>> int(solid.sum()), int(bridge_axial_gaps(solid, ring).sum()), int(bridge_axial_gaps(solid, ring, 1).sum())
+    (82, 100, 82)
     """
     interior = solid & ~edge
-    above, below = np.zeros_like(solid), np.zeros_like(solid)
-    for d in range(1, slices + 1):
-        above[:, :, d:] |= interior[:, :, :-d]
-        below[:, :, :-d] |= interior[:, :, d:]
-    return solid | (above & below)
+    nk = solid.shape[2]
+    bridged = solid.copy()
+    for run in range(1, slices + 1):
+        if nk < run + 2:
+            break
+        span = nk - run - 1
+        bounded = interior[:, :, :span] & interior[:, :, run + 1 :]
+        for d in range(1, run + 1):
+            bounded &= ~solid[:, :, d : d + span]
+        for d in range(1, run + 1):
+            bridged[:, :, d : d + span] |= bounded
+    return bridged
 
 
 def _seal_and_fill(edge: np.ndarray, spacing_mm: np.ndarray, seal_mm: float) -> np.ndarray:
-    """Close the edge set over ``seal_mm``, fill it, bridge interiors open in single slices (:func:`bridge_axial_gaps`,
-    over ``seal_mm`` along the slice axis, at least one slice), fill again, and drop what the closing added on the
-    outside."""
+    """Close the edge set over ``seal_mm``, fill it, bridge interiors open in one or two slices
+    (:func:`bridge_axial_gaps`), fill again, and drop what the closing added on the outside."""
     if seal_mm <= 0:
         return fill_solid(edge)
     footprint = ball_footprint(seal_mm, spacing_mm)
     pad = max(footprint.shape) // 2 + 1
     closed = ndi.binary_closing(np.pad(edge, pad), footprint)[pad:-pad, pad:-pad, pad:-pad]
-    slices = max(int(np.floor(seal_mm / float(spacing_mm[2]) + 1e-9)), 1)
-    filled = fill_solid(bridge_axial_gaps(fill_solid(closed), closed, slices))
+    filled = fill_solid(bridge_axial_gaps(fill_solid(closed), closed))
     near_outside = ndi.binary_dilation(np.pad(~filled, 1, constant_values=True), footprint)[1:-1, 1:-1, 1:-1]
     return filled & ~(closed & ~edge & near_outside)
 
