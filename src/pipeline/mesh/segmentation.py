@@ -523,10 +523,8 @@ def bridge_axial_gaps(solid: np.ndarray, edge: np.ndarray, slices: int = 2) -> n
 
 
 def _seal_and_fill(edge: np.ndarray, spacing_mm: np.ndarray, seal_mm: float) -> np.ndarray:
-    """Close the edge set over ``seal_mm``, fill it, bridge interiors open in one or two slices
-    (:func:`bridge_axial_gaps`), fill again, and drop what the closing added on the outside."""
-    if seal_mm <= 0:
-        return fill_solid(edge)
+    """Close the edge set over ``seal_mm`` (0: the centre voxel, no closing), fill it, bridge interiors open in one
+    or two slices (:func:`bridge_axial_gaps`), fill again, and drop what the closing added on the outside."""
     footprint = ball_footprint(seal_mm, spacing_mm)
     pad = max(footprint.shape) // 2 + 1
     closed = ndi.binary_closing(np.pad(edge, pad), footprint)[pad:-pad, pad:-pad, pad:-pad]
